@@ -1,0 +1,57 @@
+//! rototrans: the 3D roto-translation with scale (7-parameter similarity,
+//! "Helmert") between two sets of corresponding points, solved in closed
+//! form the way Sansò (1976) does it: quaternions, centroid reduction, the
+//! extreme eigenpair of a 4×4 matrix, least squares on the corrections of
+//! both systems with per-point weights p and weight ratio k.
+//!
+//! # Conventions
+//! `s = b + ρBr`: source point r, target point s, translation b, scale ρ,
+//! proper rotation B (active, right-handed) from the unit quaternion
+//! `q = (q0, q1, q2, q3)`, scalar first, `q0 ≥ 0`. Corrections are added to
+//! the observed values. See [`rotation_angles`] for the angle conventions.
+//!
+//! # Examples
+//! ```
+//! use rototrans::{solve, Options, PointPair};
+//! let pairs = [
+//!     PointPair::new("1", [0.0, 0.0, 0.0], [5.0, 0.0, 0.0]),
+//!     PointPair::new("2", [1.0, 0.0, 0.0], [5.0, 1.0, 0.0]),
+//!     PointPair::new("3", [0.0, 1.0, 0.0], [4.0, 0.0, 0.0]),
+//! ];
+//! let solution = solve(&pairs, &Options::default()).unwrap();
+//! let s = solution.transform.apply([2.0, 0.0, 0.0]);
+//! assert!((s[1] - 2.0).abs() < 1e-12);
+//! ```
+
+mod angles;
+mod centroid;
+mod eigen;
+mod error;
+mod json;
+mod mirror;
+mod options;
+mod pair;
+pub mod parse;
+mod quaternion;
+mod residuals;
+mod scale;
+mod solution;
+mod solve;
+mod transform;
+mod warning;
+
+pub use angles::{rotation_angles, AngleConvention, ARCSEC_PER_RADIAN};
+pub use centroid::ReducedSums;
+pub use error::{Field, SolveError};
+pub use json::{k_json, solution_json, transform_from_json, transform_json, SOLUTION_SCHEMA};
+pub use options::{
+    Options, ScaleRule, DEGENERATE_EIGEN_GAP, MIRROR_MISFIT, WEAK_EIGEN_GAP,
+};
+pub use pair::PointPair;
+pub use quaternion::{horn_matrix, rotation_matrix};
+pub use residuals::corrections;
+pub use scale::scale;
+pub use solution::{PairResidual, Solution, System};
+pub use solve::solve;
+pub use transform::Transform;
+pub use warning::{AxisSwap, Warning};

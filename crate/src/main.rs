@@ -1,0 +1,2 @@
+//! The `rototrans` command line (to be written).
+fn main() {}

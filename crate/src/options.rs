@@ -1,0 +1,72 @@
+//! Options of a solve: the weight ratio `k` and the scale rule, one default each.
+
+/// How the scale `ρ` is found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ScaleRule {
+    /// The least-squares scale of the paper, through `k` (2.17, 4.15). Default.
+    Estimated,
+    /// Horn's symmetric scale `ρ = √(S/R)`, the same whatever `k`.
+    Horn,
+    /// A fixed scale; `Fixed(1.0)` is a rigid-body transformation.
+    Fixed(f64),
+}
+
+impl Default for ScaleRule {
+    fn default() -> Self {
+        ScaleRule::Estimated
+    }
+}
+
+/// Relative eigen-gap `(λ1 − λ2)/λ1` of N below which a solve is refused:
+/// the rotation is undetermined (coincident or collinear points).
+pub const DEGENERATE_EIGEN_GAP: f64 = 1e-9;
+
+/// Relative eigen-gap `(λ1 − λ2)/λ1` below which a solve warns that the
+/// rotation is weakly determined.
+pub const WEAK_EIGEN_GAP: f64 = 1e-2;
+
+/// Misfit `1 − P/√(S·R)` above which, with `det M < 0`, a solve warns of a
+/// likely mirror image (one system left-handed).
+pub const MIRROR_MISFIT: f64 = 1e-3;
+
+/// Options of a solve, each with one default.
+///
+/// # Examples
+/// ```
+/// use rototrans::{Options, ScaleRule};
+/// let options = Options::default().with_k(f64::INFINITY).with_scale(ScaleRule::Fixed(1.0));
+/// assert_eq!(options.k, f64::INFINITY);
+/// assert_eq!(Options::default().k, 1.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    /// `k ∈ [0, ∞]`: weight of the target corrections `w` relative to the
+    /// source corrections `v` (4.4), `k = σ_r² / σ_s²`. `∞`: target exact
+    /// (§2); `0`: source exact (indirect observations). Default 1.
+    pub k: f64,
+    /// The scale rule. Default [`ScaleRule::Estimated`].
+    pub scale: ScaleRule,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            k: 1.0,
+            scale: ScaleRule::Estimated,
+        }
+    }
+}
+
+impl Options {
+    /// The same options with weight ratio `k` (`f64::INFINITY` accepted).
+    pub fn with_k(mut self, k: f64) -> Self {
+        self.k = k;
+        self
+    }
+
+    /// The same options with scale rule `scale`.
+    pub fn with_scale(mut self, scale: ScaleRule) -> Self {
+        self.scale = scale;
+        self
+    }
+}

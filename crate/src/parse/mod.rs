@@ -1,0 +1,1 @@
+//! Text input: point pairs and points from CSV-like text (to be written).

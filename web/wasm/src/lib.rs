@@ -1,0 +1,1 @@
+//! wasm-bindgen binding of the rototrans core (to be written).

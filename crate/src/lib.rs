@@ -40,12 +40,15 @@ mod solve;
 mod transform;
 mod warning;
 
+/// The linear-algebra crate of the public types (`Vector3`, `Matrix3`).
+pub use nalgebra;
+
 pub use angles::{rotation_angles, AngleConvention, ARCSEC_PER_RADIAN};
 pub use centroid::ReducedSums;
 pub use error::{Field, SolveError};
 pub use json::{k_json, solution_json, transform_from_json, transform_json, SOLUTION_SCHEMA};
 pub use options::{
-    Options, ScaleRule, DEGENERATE_EIGEN_GAP, MIRROR_MISFIT, WEAK_EIGEN_GAP,
+    Options, ScaleRule, DEGENERATE_EIGEN_GAP, MIRROR_IMPROVEMENT, MIRROR_MIN_MISFIT, WEAK_EIGEN_GAP,
 };
 pub use pair::PointPair;
 pub use quaternion::{horn_matrix, rotation_matrix};

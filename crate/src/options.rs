@@ -25,9 +25,13 @@ pub const DEGENERATE_EIGEN_GAP: f64 = 1e-9;
 /// rotation is weakly determined.
 pub const WEAK_EIGEN_GAP: f64 = 1e-2;
 
-/// Misfit `1 − P/√(S·R)` above which, with `det M < 0`, a solve warns of a
-/// likely mirror image (one system left-handed).
-pub const MIRROR_MISFIT: f64 = 1e-3;
+/// Misfit `1 − P/√(S·R)` of the best proper rotation above which, with
+/// `det M < 0`, a mirror image is considered (rounding stays far below it).
+pub const MIRROR_MIN_MISFIT: f64 = 1e-10;
+
+/// How many times better an axis exchange or sign change must fit than the
+/// best proper rotation before a solve warns of a likely mirror image.
+pub const MIRROR_IMPROVEMENT: f64 = 100.0;
 
 /// Options of a solve, each with one default.
 ///

@@ -77,7 +77,7 @@ pub enum Warning {
         /// `(λ1 − λ2)/λ1`.
         eigen_gap: f64,
     },
-    /// `det M < 0` and no proper rotation fits well: one system is probably
+    /// `det M < 0`, no proper rotation fits well and an axis change does: one system is probably
     /// a mirror image of the other.
     MirrorImage {
         /// The misfit `1 − P/√(S·R)` of the best proper rotation.

@@ -1,0 +1,67 @@
+// `npm test`: every check, in order, stopping at the first failure. Prints a
+// header per step and, at the end, the time each took.
+//
+//     node scripts/test.mjs [--from <step>]     (--from skips earlier steps)
+
+import { bootstrap } from './bootstrap.mjs';
+import { WASM_PACK_ARGS } from './build-wasm.mjs';
+import { run, seconds, show } from './lib/run.mjs';
+
+/** [name, command, args]: the checks after the bootstrap. */
+const STEPS = [
+  ['rustfmt', 'cargo', ['fmt', '--all', '--', '--check']],
+  ['clippy', 'cargo', ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings']],
+  ['cargo test', 'cargo', ['test', '--workspace']],
+  ['core for wasm32', 'cargo', ['build', '-p', 'rototrans', '--lib', '--target', 'wasm32-unknown-unknown']],
+  ['wasm-pack', 'wasm-pack', WASM_PACK_ARGS],
+  ['tsc', 'tsc', ['--noEmit', '-p', 'tsconfig.json']],
+  ['vitest', 'vitest', ['run']],
+  ['vite build', 'vite', ['build']],
+  ['browser tests', 'node', ['--test', '--test-reporter=spec', 'tests/browser/']],
+];
+
+function header(index, total, name, line) {
+  console.log(`\n━━ ${index}/${total} ${name} ━━ ${line}`);
+}
+
+async function main() {
+  const from = process.argv.indexOf('--from');
+  const first = from >= 0 ? STEPS.findIndex(([name]) => name === process.argv[from + 1]) : 0;
+  if (first < 0) throw new Error(`--from: no step named ${process.argv[from + 1]}; steps: ${STEPS.map(([n]) => n).join(', ')}`);
+  const total = STEPS.length + 1;
+  const times = [];
+  const begin = performance.now();
+
+  header(1, total, 'bootstrap', 'node scripts/bootstrap.mjs --browser');
+  let start = performance.now();
+  await bootstrap({ browser: true });
+  times.push(['bootstrap', seconds(start)]);
+
+  for (const [offset, [name, command, args]] of STEPS.entries()) {
+    if (offset < first) continue;
+    header(offset + 2, total, name, show(command, args));
+    start = performance.now();
+    try {
+      await run(command, args);
+    } catch (error) {
+      times.push([name, `${seconds(start)}  FAILED`]);
+      summary(times, begin);
+      throw error;
+    }
+    times.push([name, seconds(start)]);
+  }
+  summary(times, begin);
+  console.log('npm test: all steps passed');
+}
+
+function summary(times, begin) {
+  console.log('\n━━ summary ━━');
+  const width = Math.max(...times.map(([name]) => name.length));
+  for (const [name, time] of times) console.log(`  ${name.padEnd(width)}  ${time}`);
+  console.log(`  ${'total'.padEnd(width)}  ${seconds(begin)}`);
+}
+
+main().catch((error) => {
+  console.error(`\nnpm test: ${error instanceof Error ? error.message : error}`);
+  process.exit(1);
+});

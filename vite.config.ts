@@ -1,0 +1,23 @@
+// Vite: the browser app lives in web/ (web/index.html, static files in
+// web/public/), builds to dist/ with relative URLs so the built folder can
+// be served from any path. The WebAssembly comes from web/pkg/ (wasm-pack).
+import { fileURLToPath } from 'node:url';
+import { defineConfig } from 'vite';
+
+const web = fileURLToPath(new URL('./web', import.meta.url));
+const dist = fileURLToPath(new URL('./dist', import.meta.url));
+
+/** The port `npm start` tries first; the next free one is taken if it is busy. */
+export const DEFAULT_PORT = 5173;
+
+export default defineConfig({
+  root: web,
+  base: './',
+  build: {
+    outDir: dist,
+    emptyOutDir: true,
+    target: 'es2022',
+  },
+  server: { host: '127.0.0.1', port: DEFAULT_PORT, strictPort: false },
+  preview: { host: '127.0.0.1', port: DEFAULT_PORT, strictPort: false },
+});

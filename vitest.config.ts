@@ -1,0 +1,13 @@
+// Vitest: TypeScript unit tests, run in Node (nothing that draws is tested
+// here; drawing is tested in Chromium by tests/browser/). Test files sit
+// next to the code (web/src/**/*.test.ts) or under tests/ (cross-layer
+// cases such as tests/golden/); tests/browser/ is node:test, not Vitest.
+import { defineConfig } from 'vitest/config';
+
+export default defineConfig({
+  test: {
+    include: ['web/src/**/*.test.ts', 'tests/**/*.test.ts'],
+    exclude: ['tests/browser/**', 'node_modules/**', 'dist/**'],
+    environment: 'node',
+  },
+});

@@ -10,8 +10,8 @@
 //     await app.screenshot(page, 'story-name');
 //     assert.deepEqual(errors, []);
 //
-// `errors` collects uncaught page errors and console errors, so a test can
-// insist that the page ran cleanly.
+// `errors` collects uncaught page errors, console errors and failed loads
+// (HTTP status 400 and up), so a test can insist that the page ran cleanly.
 
 import { createReadStream, existsSync, mkdirSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
@@ -115,7 +115,13 @@ export async function startApp({ root = DIST, viewport = { width: 1280, height: 
       const errors = [];
       page.on('pageerror', (error) => errors.push(`page error: ${error.message}`));
       page.on('console', (message) => {
-        if (message.type() === 'error') errors.push(`console error: ${message.text()}`);
+        // Failed loads are reported with their URL by the 'response' listener.
+        if (message.type() === 'error' && !message.text().startsWith('Failed to load resource')) {
+          errors.push(`console error: ${message.text()}`);
+        }
+      });
+      page.on('response', (response) => {
+        if (response.status() >= 400) errors.push(`HTTP ${response.status()}: ${response.url()}`);
       });
       await page.goto(new URL(urlPath.replace(/^\//, ''), server.url).href);
       return { page, errors };

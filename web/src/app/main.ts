@@ -44,7 +44,7 @@ function render(dataset: string, solution: Solution): void {
   show('scale_ppm', `${solution.scale_ppm.toFixed(4)} ppm`, String(solution.scale_ppm));
   show(
     'translation',
-    solution.translation.map((b) => b.toFixed(4)).join('  '),
+    solution.translation.map((b) => b.toFixed(4)).join(', '),
     JSON.stringify(solution.translation),
   );
   show('sigma0', `${solution.sigma0.toFixed(4)} (${units} units)`, String(solution.sigma0));

@@ -51,6 +51,10 @@ pub use options::{
     Options, ScaleRule, DEGENERATE_EIGEN_GAP, MIRROR_IMPROVEMENT, MIRROR_MIN_MISFIT, WEAK_EIGEN_GAP,
 };
 pub use pair::PointPair;
+pub use parse::{
+    parse_pairs, parse_points, parse_two_tables, NamedPoint, ParseError, ParsedPairs, Table,
+    Unmatched,
+};
 pub use quaternion::{horn_matrix, rotation_matrix};
 pub use residuals::corrections;
 pub use scale::scale;

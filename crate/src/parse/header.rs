@@ -1,0 +1,368 @@
+//! The optional header row: recognising it and finding columns by name.
+//!
+//! The first row that holds anything is a header when none of its fields
+//! looks like a number (begins, after an optional sign, with a digit or with
+//! `.` and a digit). A data row with a typo therefore stays a data row and
+//! gets its error.
+//!
+//! Names are compared without case, with spaces, `-` and `.` read as `_` and
+//! a unit in brackets dropped (`X [m]`):
+//! - id: `id`, `name`, `point`, `point_id`, `point_name`, `station`;
+//! - weight: `w`, `weight`, `p`;
+//! - a coordinate: `x`, `y`, `z`, optionally marked as source (`x_source`,
+//!   `source_x`, `x_src`, `xs`, `x1`, …) or target (`x_target`, `target_x`,
+//!   `x_tgt`, `xt`, `x2`, …). An unmarked name takes the source axis the
+//!   first time and the target axis the second time, so `x,y,z,X,Y,Z` reads
+//!   as source then target. In a table of single points the mark is ignored.
+//!
+//! A header whose names are all unknown is skipped and the columns keep
+//! their positional meaning (see [`crate::parse::layout`]); a header that
+//! mixes known and unknown names is an error naming the unknown column.
+
+use crate::parse::error::ParseError;
+use crate::parse::fields::Field;
+use crate::parse::layout::{Layout, Spec};
+
+/// What a header name means.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Name {
+    Id,
+    Weight,
+    /// Axis 0, 1, 2 (x, y, z) and, if marked, whether target (`true`) or source.
+    Coordinate {
+        axis: usize,
+        target: Option<bool>,
+    },
+    Unknown,
+}
+
+/// Whether the first row `fields` is a header.
+pub(crate) fn is_header(fields: &[Field<'_>]) -> bool {
+    !fields.iter().any(|field| looks_numeric(&field.text))
+}
+
+fn looks_numeric(text: &str) -> bool {
+    let bytes = text.trim_start_matches(['+', '-']).as_bytes();
+    match bytes {
+        [first, ..] if first.is_ascii_digit() => true,
+        [b'.', second, ..] => second.is_ascii_digit(),
+        _ => false,
+    }
+}
+
+/// The layout the header `fields` on line `line` gives a table of kind `spec`.
+pub(crate) fn layout(line: usize, fields: &[Field<'_>], spec: &Spec) -> Result<Layout, ParseError> {
+    let names: Vec<Name> = fields.iter().map(|field| classify(&field.text)).collect();
+    if names.iter().all(|name| *name == Name::Unknown) {
+        return spec.positional(fields.len()).ok_or_else(|| {
+            ParseError::row(
+                line,
+                format!("expected {}, found {}", spec.describe(), fields.len()),
+            )
+        });
+    }
+    if let Some(column) = names.iter().position(|name| *name == Name::Unknown) {
+        return Err(ParseError::at(
+            line,
+            column + 1,
+            format!(
+                "unknown column name \"{}\" (known: {})",
+                fields[column].text,
+                known_names(spec)
+            ),
+        ));
+    }
+    let mut layout = Layout {
+        width: fields.len(),
+        id: None,
+        coordinates: vec![usize::MAX; spec.coordinates],
+        weight: None,
+    };
+    let claim = |slot: &mut Option<usize>, column: usize, what: &str| match *slot {
+        Some(first) => Err(ParseError::at(
+            line,
+            column + 1,
+            format!("column {} already holds {what}", first + 1),
+        )),
+        None => {
+            *slot = Some(column);
+            Ok(())
+        }
+    };
+    let mut slots: Vec<Option<usize>> = vec![None; spec.coordinates];
+    let pairs = spec.coordinates == 6;
+    // Marked coordinates first, so that unmarked ones fill what is left.
+    for (column, name) in names.iter().enumerate() {
+        match *name {
+            Name::Id => claim(&mut layout.id, column, "the id")?,
+            Name::Weight if spec.weight_allowed => claim(&mut layout.weight, column, "the weight")?,
+            Name::Weight => {
+                return Err(ParseError::at(
+                    line,
+                    column + 1,
+                    format!(
+                        "\"{}\" names a weight column, but these points carry no weight",
+                        fields[column].text
+                    ),
+                ))
+            }
+            Name::Coordinate {
+                axis,
+                target: Some(target),
+            } if pairs => {
+                let k = axis + 3 * usize::from(target);
+                claim(&mut slots[k], column, spec.coordinate_name(k))?;
+            }
+            _ => {}
+        }
+    }
+    for (column, name) in names.iter().enumerate() {
+        if let Name::Coordinate { axis, target } = *name {
+            if pairs && target.is_some() {
+                continue;
+            }
+            let k = if pairs && slots[axis].is_some() {
+                axis + 3
+            } else {
+                axis
+            };
+            claim(&mut slots[k], column, spec.coordinate_name(k))?;
+        }
+    }
+    for (k, slot) in slots.iter().enumerate() {
+        match slot {
+            Some(column) => layout.coordinates[k] = *column,
+            None => {
+                return Err(ParseError::row(
+                    line,
+                    format!("the header names no column for {}", spec.coordinate_name(k)),
+                ))
+            }
+        }
+    }
+    if spec.id_required && layout.id.is_none() {
+        return Err(ParseError::row(
+            line,
+            "the header names no id column (id, name, point or station)",
+        ));
+    }
+    Ok(layout)
+}
+
+/// The names a header of kind `spec` may use, for messages.
+fn known_names(spec: &Spec) -> String {
+    let mut known = String::from("id, name, point, station; ");
+    known.push_str(if spec.coordinates == 6 {
+        "x, y, z, X, Y, Z or x_source … z_target"
+    } else {
+        "x, y, z"
+    });
+    if spec.weight_allowed {
+        known.push_str("; w, weight, p");
+    }
+    known
+}
+
+fn classify(name: &str) -> Name {
+    let name = name.split(['[', '(']).next().unwrap_or_default();
+    let name: String = name
+        .trim()
+        .chars()
+        .map(|c| match c {
+            ' ' | '-' | '.' => '_',
+            c => c.to_ascii_lowercase(),
+        })
+        .collect();
+    let name = name.trim_matches('_');
+    match name {
+        "id" | "name" | "point" | "point_id" | "point_name" | "station" => return Name::Id,
+        "w" | "weight" | "p" => return Name::Weight,
+        _ => {}
+    }
+    let axis = |c: &str| ["x", "y", "z"].iter().position(|a| *a == c);
+    let mark = |m: &str| match m {
+        "s" | "1" | "source" | "src" => Some(false),
+        "t" | "2" | "target" | "tgt" => Some(true),
+        _ => None,
+    };
+    if let Some(axis) = axis(name) {
+        return Name::Coordinate { axis, target: None };
+    }
+    let (head, tail) = name.split_at(name.len().min(1));
+    if let Some(axis) = axis(head) {
+        if let Some(target) = mark(tail.strip_prefix('_').unwrap_or(tail)) {
+            return Name::Coordinate {
+                axis,
+                target: Some(target),
+            };
+        }
+    }
+    if let Some((prefix, last)) = name.rsplit_once('_') {
+        if let (Some(axis), Some(target)) = (axis(last), mark(prefix)) {
+            return Name::Coordinate {
+                axis,
+                target: Some(target),
+            };
+        }
+    }
+    Name::Unknown
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::parse::layout::{PAIRS, POINTS, TAGGED_POINTS};
+    use std::borrow::Cow;
+
+    fn fields(names: &[&'static str]) -> Vec<Field<'static>> {
+        names
+            .iter()
+            .map(|name| Field {
+                text: Cow::Borrowed(*name),
+                quoted: false,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn names_are_classified() {
+        assert_eq!(classify("ID"), Name::Id);
+        assert_eq!(classify(" Point Name "), Name::Id);
+        assert_eq!(classify("Weight"), Name::Weight);
+        assert_eq!(
+            classify("X [m]"),
+            Name::Coordinate {
+                axis: 0,
+                target: None
+            }
+        );
+        assert_eq!(
+            classify("y_source"),
+            Name::Coordinate {
+                axis: 1,
+                target: Some(false)
+            }
+        );
+        assert_eq!(
+            classify("Zs"),
+            Name::Coordinate {
+                axis: 2,
+                target: Some(false)
+            }
+        );
+        assert_eq!(
+            classify("x2"),
+            Name::Coordinate {
+                axis: 0,
+                target: Some(true)
+            }
+        );
+        assert_eq!(
+            classify("target-Y"),
+            Name::Coordinate {
+                axis: 1,
+                target: Some(true)
+            }
+        );
+        assert_eq!(
+            classify("z.tgt"),
+            Name::Coordinate {
+                axis: 2,
+                target: Some(true)
+            }
+        );
+        assert_eq!(classify("xx"), Name::Unknown);
+        assert_eq!(classify("E1"), Name::Unknown);
+        assert_eq!(classify(""), Name::Unknown);
+    }
+
+    #[test]
+    fn a_header_has_no_number() {
+        assert!(is_header(&fields(&["id", "x", "y"])));
+        assert!(is_header(&fields(&["id", "x", "-inf"])));
+        assert!(!is_header(&fields(&["id", "x", "1"])));
+        assert!(!is_header(&fields(&["id", "x", "-.5"])));
+        assert!(!is_header(&fields(&["A", "1,234,567", "x"])));
+    }
+
+    #[test]
+    fn unmarked_names_take_source_then_target() {
+        let layout = layout(
+            1,
+            &fields(&["Z", "id", "x", "y", "z", "X", "Y", "w"]),
+            &PAIRS,
+        )
+        .unwrap();
+        assert_eq!(layout.coordinates, [2, 3, 0, 5, 6, 4]);
+        assert_eq!(
+            (layout.id, layout.weight, layout.width),
+            (Some(1), Some(7), 8)
+        );
+        let marked = ["x_target", "y_t", "z2", "x", "y", "z"];
+        assert_eq!(layout_of(&marked).coordinates, [3, 4, 5, 0, 1, 2]);
+    }
+
+    fn layout_of(names: &[&'static str]) -> Layout {
+        layout(1, &fields(names), &PAIRS).unwrap()
+    }
+
+    #[test]
+    fn unknown_names_keep_positions_unless_mixed() {
+        let german = ["Punkt", "Rechts", "Hoch", "Höhe"];
+        assert_eq!(
+            layout(3, &fields(&german), &POINTS).unwrap(),
+            POINTS.positional(4).unwrap()
+        );
+        assert_eq!(
+            layout(3, &fields(&german[..2]), &POINTS).unwrap_err(),
+            ParseError::row(3, "expected 3 or 4 fields ([id,] x, y, z), found 2")
+        );
+        assert_eq!(
+            layout(3, &fields(&["id", "x", "y", "height"]), &TAGGED_POINTS).unwrap_err(),
+            ParseError::at(
+                3,
+                4,
+                "unknown column name \"height\" (known: id, name, point, station; x, y, z; \
+                 w, weight, p)"
+            )
+        );
+    }
+
+    #[test]
+    fn header_errors_name_the_column() {
+        let error =
+            |names: &[&'static str], spec: &Spec| layout(2, &fields(names), spec).unwrap_err();
+        assert_eq!(
+            error(&["id", "x", "y", "z", "X", "Y"], &PAIRS),
+            ParseError::row(2, "the header names no column for Z (target)")
+        );
+        assert_eq!(
+            error(&["x", "y", "z", "x", "y", "z", "x"], &PAIRS),
+            ParseError::at(2, 7, "column 4 already holds X (target)")
+        );
+        assert_eq!(
+            error(&["xs", "y", "z", "x_source", "y", "z"], &PAIRS),
+            ParseError::at(2, 4, "column 1 already holds x (source)")
+        );
+        assert_eq!(
+            error(&["id", "name", "x", "y", "z"], &TAGGED_POINTS),
+            ParseError::at(2, 2, "column 1 already holds the id")
+        );
+        assert_eq!(
+            error(&["x", "y", "z"], &TAGGED_POINTS),
+            ParseError::row(
+                2,
+                "the header names no id column (id, name, point or station)"
+            )
+        );
+        assert_eq!(
+            error(&["id", "x", "y", "z", "w"], &POINTS),
+            ParseError::at(
+                2,
+                5,
+                "\"w\" names a weight column, but these points carry no weight"
+            )
+        );
+    }
+}

@@ -1,0 +1,136 @@
+/**
+ * The legend overlay: exaggeration factor, a scale bar of a round length in
+ * metres (with what that length means for the exaggerated vectors), the
+ * colour ramp of residual magnitude, the marker shapes, and the controls.
+ * Every distinction is told by shape or dash as well as colour.
+ */
+
+import { cssGradient, EXCLUDED_RGB } from './colormap';
+import { element, PANEL, type Style } from './dom';
+import { formatFactor, formatLength, niceFloor } from './nice';
+import type { PlotShow } from './types';
+
+/** The scale bar is at most this long, CSS pixels. */
+const BAR_MAX_PX = 120;
+
+const EXCLUDED_CSS = `rgb(${EXCLUDED_RGB.map((v) => Math.round(v * 255)).join(', ')})`;
+const MARKER_CSS = 'rgb(33, 144, 141)';
+
+/** What the legend shows; recomputed by the plot on every render. */
+export interface LegendState {
+  exaggeration: number;
+  /** Metres per CSS pixel at the current zoom. */
+  metresPerPx: number;
+  /** Largest |e| of the used pairs, metres (top of the colour ramp). */
+  maxNorm: number;
+  count: number;
+  excluded: number;
+  show: PlotShow;
+}
+
+/** The legend element and its live parts. */
+export class Legend {
+  readonly #root: HTMLDivElement;
+  readonly #factor: HTMLSpanElement;
+  readonly #bar: HTMLDivElement;
+  readonly #barLabel: HTMLSpanElement;
+  readonly #barResidual: HTMLDivElement;
+  readonly #rampMax: HTMLSpanElement;
+  readonly #predictedRow: HTMLDivElement;
+  readonly #targetRow: HTMLDivElement;
+  readonly #targetLabel: HTMLSpanElement;
+  readonly #excludedRow: HTMLDivElement;
+  readonly #excludedLabel: HTMLSpanElement;
+  #last = '';
+
+  constructor(container: HTMLElement) {
+    this.#root = element('div', { ...PANEL, left: '8px', bottom: '8px', maxWidth: '280px', zIndex: '1' });
+    this.#root.dataset['plotPart'] = 'legend';
+    const root = this.#root;
+
+    const title = element('div', { fontWeight: '600' }, 'Residual vectors ×', root);
+    this.#factor = element('span', {}, '', title);
+    this.#factor.dataset['plotPart'] = 'exaggeration';
+
+    const scale = element('div', { display: 'flex', alignItems: 'flex-end', gap: '6px', marginTop: '4px' }, undefined, root);
+    this.#bar = element('div', {
+      height: '6px',
+      borderLeft: '2px solid currentColor',
+      borderRight: '2px solid currentColor',
+      borderBottom: '2px solid currentColor',
+      boxSizing: 'border-box',
+    }, undefined, scale);
+    this.#barLabel = element('span', {}, '', scale);
+    this.#barLabel.dataset['plotPart'] = 'scale-bar';
+    this.#barResidual = element('div', { opacity: '0.8' }, '', root);
+
+    const ramp = element('div', { display: 'flex', alignItems: 'center', gap: '6px', marginTop: '4px' }, undefined, root);
+    element('span', {}, '|e|  0', ramp);
+    element('div', { width: '90px', height: '10px', background: cssGradient(), borderRadius: '2px' }, undefined, ramp);
+    this.#rampMax = element('span', {}, '', ramp);
+    this.#rampMax.dataset['plotPart'] = 'ramp-max';
+
+    this.#predictedRow = this.#row(root, disc(MARKER_CSS, false), 'transformed source point b + ρBr');
+    this.#targetRow = this.#row(root, square(MARKER_CSS, false), '');
+    this.#targetLabel = this.#targetRow.lastElementChild as HTMLSpanElement;
+    this.#excludedRow = this.#row(root, hollowPair(), '');
+    this.#excludedLabel = this.#excludedRow.lastElementChild as HTMLSpanElement;
+
+    element('div', { opacity: '0.7', marginTop: '4px' },
+      'Drag: orbit · right-drag, shift-drag or two fingers: pan · wheel or pinch: zoom · keys: arrows, + −, 0 resets', root);
+    container.appendChild(root);
+  }
+
+  #row(root: HTMLElement, symbol: HTMLElement, text: string): HTMLDivElement {
+    const row = element('div', { display: 'flex', alignItems: 'center', gap: '6px', marginTop: '3px' }, undefined, root);
+    row.appendChild(symbol);
+    element('span', {}, text, row);
+    return row;
+  }
+
+  /** Writes the state; skips the DOM when nothing visible changed. */
+  update(s: LegendState): void {
+    const length = s.metresPerPx > 0 && Number.isFinite(s.metresPerPx) ? niceFloor(s.metresPerPx * BAR_MAX_PX) : 0;
+    const barPx = length > 0 ? length / s.metresPerPx : 0;
+    const key = [s.exaggeration, length, barPx.toFixed(1), s.maxNorm, s.count, s.excluded, s.show].join('|');
+    if (key === this.#last) return;
+    this.#last = key;
+    this.#factor.textContent = ` ${formatFactor(s.exaggeration)}`;
+    this.#bar.style.width = `${barPx.toFixed(1)}px`;
+    this.#barLabel.textContent = formatLength(length);
+    this.#barResidual.textContent =
+      s.exaggeration === 1 ? 'vectors to scale' : `bar = ${formatLength(length / s.exaggeration)} of residual`;
+    this.#rampMax.textContent = formatLength(s.maxNorm);
+    this.#predictedRow.style.display = s.show === 'target' ? 'none' : 'flex';
+    this.#targetLabel.textContent =
+      s.exaggeration === 1 ? 'target point s' : 'target point s, at the vector tip (offset × the factor)';
+    this.#targetRow.style.display = s.show === 'predicted' ? 'none' : 'flex';
+    this.#excludedRow.style.display = s.excluded > 0 ? 'flex' : 'none';
+    this.#excludedLabel.textContent = `excluded from the fit (${s.excluded} of ${s.count}): hollow, grey, dashed`;
+  }
+
+  /** Removes the element. */
+  dispose(): void {
+    this.#root.remove();
+  }
+}
+
+function symbolBox(style: Style): HTMLSpanElement {
+  return element('span', { display: 'inline-block', width: '9px', height: '9px', boxSizing: 'border-box', flex: 'none', ...style });
+}
+
+function disc(color: string, hollow: boolean): HTMLSpanElement {
+  return symbolBox({ borderRadius: '50%', ...(hollow ? { border: `2px solid ${color}` } : { background: color }) });
+}
+
+function square(color: string, hollow: boolean): HTMLSpanElement {
+  return symbolBox(hollow ? { border: `2px solid ${color}` } : { background: color });
+}
+
+function hollowPair(): HTMLSpanElement {
+  const box = element('span', { display: 'inline-flex', gap: '3px', alignItems: 'center', flex: 'none' });
+  box.appendChild(disc(EXCLUDED_CSS, true));
+  box.appendChild(square(EXCLUDED_CSS, true));
+  element('span', { display: 'inline-block', width: '14px', borderTop: `2px dashed ${EXCLUDED_CSS}` }, undefined, box);
+  return box;
+}

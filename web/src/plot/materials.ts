@@ -1,0 +1,96 @@
+/**
+ * The two shader materials: markers (one THREE.Points for every pair) and
+ * residual vectors (one THREE.LineSegments).
+ *
+ * Markers take their shape from a per-vertex flag, so one geometry holds
+ * them all: a disc for a transformed source point, a square for a target
+ * point, each hollow when the pair is excluded. A uniform hides either
+ * kind (the `show` property) without touching the buffers. Vectors of
+ * excluded pairs are dashed (and grey, from their colour attribute).
+ *
+ * Colours are sRGB as given; the shaders write them unchanged.
+ */
+
+import { ShaderMaterial } from 'three';
+
+const MARKER_VERTEX = /* glsl */ `
+attribute vec3 aColor;
+attribute float aFlags;
+uniform float uSize;
+uniform float uShowPredicted;
+uniform float uShowTarget;
+varying vec3 vColor;
+varying float vSquare;
+varying float vHollow;
+void main() {
+  float square = mod(aFlags, 2.0);
+  float hollow = step(1.5, aFlags);
+  float visible = square > 0.5 ? uShowTarget : uShowPredicted;
+  vColor = aColor;
+  vSquare = square;
+  vHollow = hollow;
+  if (visible < 0.5) {
+    gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
+    gl_PointSize = 0.0;
+    return;
+  }
+  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+  gl_PointSize = uSize;
+}
+`;
+
+const MARKER_FRAGMENT = /* glsl */ `
+varying vec3 vColor;
+varying float vSquare;
+varying float vHollow;
+void main() {
+  vec2 p = gl_PointCoord * 2.0 - 1.0;
+  float d = vSquare > 0.5 ? max(abs(p.x), abs(p.y)) / 0.82 : length(p);
+  if (d > 1.0) discard;
+  if (vHollow > 0.5 && d < 0.55) discard;
+  vec3 c = (vHollow < 0.5 && d > 0.74) ? vColor * 0.3 : vColor;
+  gl_FragColor = vec4(c, 1.0);
+}
+`;
+
+const VECTOR_VERTEX = /* glsl */ `
+attribute vec3 aColor;
+attribute float aAlong;
+varying vec3 vColor;
+varying float vAlong;
+void main() {
+  vColor = aColor;
+  vAlong = aAlong;
+  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+}
+`;
+
+const VECTOR_FRAGMENT = /* glsl */ `
+varying vec3 vColor;
+varying float vAlong;
+void main() {
+  if (vAlong >= 0.0 && fract(vAlong * 6.0) > 0.55) discard;
+  gl_FragColor = vec4(vColor, 1.0);
+}
+`;
+
+/** Marker material; `uSize` is the marker size in device pixels. */
+export function createMarkerMaterial(sizePx: number): ShaderMaterial {
+  return new ShaderMaterial({
+    uniforms: {
+      uSize: { value: sizePx },
+      uShowPredicted: { value: 1 },
+      uShowTarget: { value: 1 },
+    },
+    vertexShader: MARKER_VERTEX,
+    fragmentShader: MARKER_FRAGMENT,
+  });
+}
+
+/** Vector material: solid lines, dashed where aAlong ≥ 0. */
+export function createVectorMaterial(): ShaderMaterial {
+  return new ShaderMaterial({
+    vertexShader: VECTOR_VERTEX,
+    fragmentShader: VECTOR_FRAGMENT,
+  });
+}

@@ -1,0 +1,59 @@
+/**
+ * Screen-space nearest search: which marker lies closest to a pointer.
+ *
+ * Projects the marker positions with the camera's view-projection matrix
+ * and keeps the nearest within a pixel radius (ties go to the one nearer
+ * the camera). A linear pass: ~1e5 markers take about a millisecond,
+ * and it runs at most once per animation frame.
+ */
+
+import type { Matrix4 } from 'three';
+
+/** Where to look, in CSS pixels on a viewport of width × height. */
+export interface PickQuery {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
+  radiusPx: number;
+}
+
+/**
+ * Index of the pair (0..count−1) whose visible marker is nearest, or −1.
+ * `positions` holds 2·count markers: transformed source, then target.
+ */
+export function pickNearest(
+  positions: Float32Array,
+  count: number,
+  viewProjection: Matrix4,
+  query: PickQuery,
+  showPredicted: boolean,
+  showTarget: boolean,
+): number {
+  const m = viewProjection.elements;
+  const { x, y, width, height } = query;
+  let best = -1;
+  let bestD2 = query.radiusPx * query.radiusPx;
+  let bestDepth = Infinity;
+  const first = showPredicted ? 0 : count;
+  const last = showTarget ? 2 * count : count;
+  for (let v = first; v < last; v++) {
+    const px = positions[3 * v]!;
+    const py = positions[3 * v + 1]!;
+    const pz = positions[3 * v + 2]!;
+    const w = m[3]! * px + m[7]! * py + m[11]! * pz + m[15]!;
+    const nx = (m[0]! * px + m[4]! * py + m[8]! * pz + m[12]!) / w;
+    const ny = (m[1]! * px + m[5]! * py + m[9]! * pz + m[13]!) / w;
+    const nz = (m[2]! * px + m[6]! * py + m[10]! * pz + m[14]!) / w;
+    if (nz < -1 || nz > 1) continue;
+    const dx = ((nx + 1) / 2) * width - x;
+    const dy = ((1 - ny) / 2) * height - y;
+    const d2 = dx * dx + dy * dy;
+    if (d2 < bestD2 || (d2 === bestD2 && nz < bestDepth)) {
+      best = v;
+      bestD2 = d2;
+      bestDepth = nz;
+    }
+  }
+  return best < 0 ? -1 : best % count;
+}

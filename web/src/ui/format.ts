@@ -1,0 +1,75 @@
+/**
+ * Number formatting for display, with units. Displayed values are rounded
+ * to what the data support; copy buttons copy the full-precision value
+ * ({@link exact}).
+ */
+
+/** Shortest text that reads back as the same double. */
+export function exact(value: number): string {
+  if (value === Infinity) return 'inf';
+  if (value === -Infinity) return '-inf';
+  return String(value);
+}
+
+/** A length (coordinates, translation, residuals): 0.1 mm for metre-sized values, significant digits when tiny. */
+export function length(value: number, decimals = 4): string {
+  if (!Number.isFinite(value)) return String(value);
+  if (value !== 0 && Math.abs(value) < 10 ** -decimals) return value.toExponential(2);
+  return value.toFixed(decimals);
+}
+
+/** A scale factor: 12 decimals near 1 (a ppb is 1e-9), else 12 significant digits. */
+export function scale(value: number): string {
+  if (!Number.isFinite(value)) return String(value);
+  return Math.abs(value - 1) < 0.01 ? value.toFixed(12) : value.toPrecision(12);
+}
+
+/** Parts per million, signed. */
+export function ppm(value: number): string {
+  if (!Number.isFinite(value)) return String(value);
+  const text = Math.abs(value) >= 1e6 ? value.toExponential(4) : value.toFixed(4);
+  return value > 0 ? `+${text}` : text;
+}
+
+/** Arc-seconds, to 0.1 mas. */
+export function arcsec(value: number): string {
+  return Number.isFinite(value) ? value.toFixed(4) : String(value);
+}
+
+/** A unitless number of order one (quaternion, rotation matrix). */
+export function unit(value: number): string {
+  return Number.isFinite(value) ? value.toFixed(12) : String(value);
+}
+
+/** A value of any magnitude (eigenvalues, sums): 7 significant digits. */
+export function general(value: number): string {
+  if (!Number.isFinite(value)) return String(value);
+  if (value === 0) return '0';
+  const magnitude = Math.abs(value);
+  return magnitude >= 1e-3 && magnitude < 1e7 ? String(Number(value.toPrecision(7))) : value.toExponential(6);
+}
+
+/** k as people write it: 0, 1, 0.01, 1e-6, ∞. */
+export function k(value: number): string {
+  if (value === Infinity) return '∞';
+  if (value === 0) return '0';
+  const magnitude = Math.abs(value);
+  return magnitude < 1e-3 || magnitude >= 1e5 ? value.toExponential(2).replace('e+', 'e') : String(Number(value.toPrecision(3)));
+}
+
+/** Parses a typed k: a number ≥ 0, or inf / infinity / ∞. Returns null if it is not one. */
+export function parseK(text: string): number | null {
+  const t = text.trim().toLowerCase().replace(/^\+/, '');
+  if (t === 'inf' || t === 'infinity' || t === '∞') return Infinity;
+  if (t === '' || !/^[0-9.e+-]+$/.test(t)) return null;
+  const value = Number(t);
+  return Number.isNaN(value) || value < 0 ? null : value;
+}
+
+/** Parses a positive finite number (weights, a fixed scale). Returns null otherwise. */
+export function parsePositive(text: string): number | null {
+  const t = text.trim();
+  if (t === '' || !/^[0-9.e+-]+$/i.test(t)) return null;
+  const value = Number(t);
+  return Number.isFinite(value) && value > 0 ? value : null;
+}

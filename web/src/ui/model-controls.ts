@@ -1,0 +1,157 @@
+/**
+ * `ModelControls`: the model's two choices. k on a logarithmic slider
+ * (accessible name "k", 0 and ∞ at the ends) with a typed value ("inf" and
+ * "∞" accepted) and three presets; the scale rule (estimated from k, Horn's
+ * √(S/R), or fixed at a value). Every valid edit emits `change` at once with
+ * the full `SolveOptions` in `detail`; invalid typing marks the field and
+ * emits nothing.
+ */
+
+import type { ScaleRule, SolveOptions } from '../lib/types';
+import { h, uid } from './dom';
+import { k as formatK, parseK, parsePositive } from './format';
+import { kAt, K_LAST_POSITION, positionOf } from './k-scale';
+
+/** Options with every field present. */
+export type FullOptions = Required<SolveOptions>;
+
+/** The presets, in display order. */
+const PRESETS: Array<{ label: string; k: number }> = [
+  { label: 'target exact (k = ∞)', k: Infinity },
+  { label: 'equal (k = 1)', k: 1 },
+  { label: 'source exact (k = 0)', k: 0 },
+];
+
+const RULES: Array<{ rule: ScaleRule; label: string }> = [
+  { rule: 'estimated', label: 'estimated' },
+  { rule: 'horn', label: 'Horn √(S/R)' },
+  { rule: 'fixed', label: 'fixed' },
+];
+
+/** The k slider, the typed k, the presets and the scale rule. Events: `change` (detail: options). */
+export class ModelControls extends EventTarget {
+  /** The panel's root element; put it anywhere. */
+  readonly element: HTMLElement;
+  private options: FullOptions;
+  private readonly slider: HTMLInputElement;
+  private readonly kText: HTMLInputElement;
+  private readonly kMessage: HTMLElement;
+  private readonly presetButtons: Array<{ k: number; button: HTMLButtonElement }> = [];
+  private readonly ruleInputs = new Map<ScaleRule, HTMLInputElement>();
+  private readonly fixedText: HTMLInputElement;
+  private readonly fixedMessage: HTMLElement;
+
+  constructor(initial: SolveOptions = {}) {
+    super();
+    this.options = { k: initial.k ?? 1, scale: initial.scale ?? 'estimated', fixedScale: initial.fixedScale ?? 1 };
+    const sliderId = uid('rt-k');
+    const kMessageId = uid('rt-k-msg');
+    this.slider = h('input', {
+      attrs: { type: 'range', id: sliderId, min: '0', max: String(K_LAST_POSITION), step: '1', 'aria-label': 'k' },
+    });
+    this.kText = h('input', {
+      attrs: { type: 'text', inputmode: 'decimal', 'aria-label': 'k value', 'aria-describedby': kMessageId, spellcheck: 'false', autocomplete: 'off' },
+    });
+    this.kMessage = h('span', { class: 'rt-muted', attrs: { id: kMessageId, 'aria-live': 'polite' } });
+    const presets = h('div', { class: 'rt-presets', attrs: { role: 'group', 'aria-label': 'k presets' } });
+    for (const preset of PRESETS) {
+      const button = h('button', { text: preset.label, attrs: { type: 'button', 'aria-pressed': 'false' } });
+      button.addEventListener('click', () => this.update({ k: preset.k }));
+      presets.append(button);
+      this.presetButtons.push({ k: preset.k, button });
+    }
+    const kLabel = h('label', { text: 'k = σ_r²/σ_s²', attrs: { for: sliderId } });
+    const kSet = h(
+      'fieldset',
+      {},
+      h('legend', { text: 'Weight ratio k' }),
+      h('div', { class: 'rt-k-row' }, kLabel, this.slider, this.kText),
+      presets,
+      this.kMessage,
+    );
+
+    const group = uid('rt-scale');
+    const fixedMessageId = uid('rt-fixed-msg');
+    this.fixedText = h('input', {
+      attrs: { type: 'text', inputmode: 'decimal', 'aria-label': 'fixed scale value', 'aria-describedby': fixedMessageId, spellcheck: 'false', autocomplete: 'off' },
+    });
+    this.fixedMessage = h('span', { class: 'rt-muted', attrs: { id: fixedMessageId, 'aria-live': 'polite' } });
+    const scaleRow = h('div', { class: 'rt-scale-row' });
+    for (const { rule, label } of RULES) {
+      const input = h('input', { attrs: { type: 'radio', name: group, value: rule } });
+      input.addEventListener('change', () => {
+        if (input.checked) this.update({ scale: rule });
+      });
+      this.ruleInputs.set(rule, input);
+      scaleRow.append(h('label', {}, input, ` ${label}`));
+    }
+    scaleRow.append(this.fixedText);
+    const scaleSet = h('fieldset', {}, h('legend', { text: 'Scale' }), scaleRow, this.fixedMessage);
+
+    this.element = h('section', { class: 'rt-panel rt-controls', attrs: { 'aria-label': 'Model', part: 'controls' } }, kSet, scaleSet);
+
+    this.slider.addEventListener('input', () => this.update({ k: kAt(Number(this.slider.value)) }, 'slider'));
+    this.kText.addEventListener('input', () => {
+      const value = parseK(this.kText.value);
+      if (value === null) {
+        this.kText.setAttribute('aria-invalid', 'true');
+        this.kMessage.textContent = 'k must be a number ≥ 0, or inf (∞)';
+        this.kMessage.className = 'rt-error';
+        return;
+      }
+      this.update({ k: value }, 'text');
+    });
+    this.kText.addEventListener('blur', () => this.render());
+    this.fixedText.addEventListener('input', () => {
+      const value = parsePositive(this.fixedText.value);
+      if (value === null) {
+        this.fixedText.setAttribute('aria-invalid', 'true');
+        this.fixedMessage.textContent = 'the fixed scale must be a positive number';
+        this.fixedMessage.className = 'rt-error';
+        return;
+      }
+      this.update({ fixedScale: value, scale: 'fixed' }, 'fixed');
+    });
+    this.render();
+  }
+
+  /** The current options (a copy). */
+  get value(): FullOptions {
+    return { ...this.options };
+  }
+
+  /** Shows these options without emitting `change`. */
+  set value(options: SolveOptions) {
+    this.options = { ...this.options, ...options };
+    this.render();
+  }
+
+  /** Detaches the panel from the page. */
+  dispose(): void {
+    this.element.remove();
+  }
+
+  private update(change: SolveOptions, source?: 'slider' | 'text' | 'fixed'): void {
+    this.options = { ...this.options, ...change };
+    this.render(source);
+    this.dispatchEvent(new CustomEvent<FullOptions>('change', { detail: this.value }));
+  }
+
+  /** Brings every field in line with the options, except the one being typed in. */
+  private render(source?: 'slider' | 'text' | 'fixed'): void {
+    const { k, scale, fixedScale } = this.options;
+    if (source !== 'slider') this.slider.value = String(positionOf(k));
+    this.slider.setAttribute('aria-valuetext', `k = ${formatK(k)}`);
+    if (source !== 'text') this.kText.value = formatK(k);
+    this.kText.removeAttribute('aria-invalid');
+    this.kMessage.className = 'rt-muted';
+    this.kMessage.textContent =
+      k === Infinity ? 'target points exact: only the source is corrected' : k === 0 ? 'source points exact: only the target is corrected' : '';
+    for (const { k: presetK, button } of this.presetButtons) button.setAttribute('aria-pressed', String(presetK === k));
+    for (const [rule, input] of this.ruleInputs) input.checked = rule === scale;
+    if (source !== 'fixed') this.fixedText.value = String(fixedScale);
+    this.fixedText.removeAttribute('aria-invalid');
+    this.fixedMessage.className = 'rt-muted';
+    this.fixedMessage.textContent = scale === 'horn' ? 'Horn: ρ = √(S/R), symmetric, independent of k' : '';
+  }
+}

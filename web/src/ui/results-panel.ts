@@ -1,0 +1,213 @@
+/**
+ * `ResultsPanel`: one solution in numbers. Scale (and ppm), translation,
+ * rotation angles in arc-seconds in the chosen EPSG convention, quaternion,
+ * rotation matrix, σ0 with the system its units belong to, RMS, redundancy,
+ * the eigenvalues of N, and the warnings in plain words. Every number has a
+ * copy button that copies it at full precision. When the input goes bad the
+ * owner calls `setStale(reason)`: the last good solution stays, dimmed,
+ * under a note.
+ */
+
+import type { Solution } from '../lib/types';
+import { copyText } from './copy';
+import { h, uid } from './dom';
+import * as fmt from './format';
+
+/** The two EPSG conventions of the rotation angles. */
+export type AngleConvention = 'position_vector' | 'coordinate_frame';
+
+/** Options of a {@link ResultsPanel}. */
+export interface ResultsPanelOptions {
+  /** The unit of lengths in both systems, shown next to them. Default "m". */
+  units?: string;
+  /** The initial angle convention. Default Position Vector. */
+  convention?: AngleConvention;
+}
+
+const CONVENTIONS: Array<{ value: AngleConvention; label: string; note: string }> = [
+  {
+    value: 'position_vector',
+    label: 'Position Vector (EPSG 1033)',
+    note: 'Position Vector: rotation of the point, B = Rz·Ry·Rx; small angles: B ≈ [[1, −rz, ry], [rz, 1, −rx], [−ry, rx, 1]].',
+  },
+  {
+    value: 'coordinate_frame',
+    label: 'Coordinate Frame (EPSG 1032)',
+    note: 'Coordinate Frame: rotation of the axes; small angles: B ≈ [[1, rz, −ry], [−rz, 1, rx], [ry, −rx, 1]] (signs opposite to Position Vector).',
+  },
+];
+
+/** Shows a {@link Solution}. Event: `convention` when the angle convention is switched. */
+export class ResultsPanel extends EventTarget {
+  /** The panel's root element. */
+  readonly element: HTMLElement;
+  private readonly units: string;
+  private conventionValue: AngleConvention;
+  private current: Solution | null = null;
+  private readonly body: HTMLElement;
+  private readonly staleNote: HTMLElement;
+  private readonly status: HTMLElement;
+  private readonly conventionInputs = new Map<AngleConvention, HTMLInputElement>();
+  private readonly conventionNote: HTMLElement;
+
+  constructor(options: ResultsPanelOptions = {}) {
+    super();
+    this.units = options.units ?? 'm';
+    this.conventionValue = options.convention ?? 'position_vector';
+    this.staleNote = h('p', { class: 'rt-stale-note', attrs: { role: 'status' } });
+    this.status = h('span', { class: 'rt-visually-hidden', attrs: { 'aria-live': 'polite' } });
+    const group = uid('rt-conv');
+    const conventions = h('div', { class: 'rt-convention', attrs: { role: 'radiogroup', 'aria-label': 'Angle convention' } });
+    for (const c of CONVENTIONS) {
+      const input = h('input', { attrs: { type: 'radio', name: group, value: c.value } });
+      input.checked = c.value === this.conventionValue;
+      input.addEventListener('change', () => {
+        if (input.checked) this.convention = c.value;
+      });
+      this.conventionInputs.set(c.value, input);
+      conventions.append(h('label', {}, input, ` ${c.label}`));
+    }
+    this.conventionNote = h('p', { class: 'rt-muted rt-convention-note' });
+    this.body = h('div', { class: 'rt-body' });
+    this.element = h(
+      'section',
+      { class: 'rt-panel rt-results', attrs: { 'aria-label': 'Results', part: 'results' } },
+      h('h2', { text: 'Results' }),
+      this.staleNote,
+      conventions,
+      this.conventionNote,
+      this.body,
+      this.status,
+    );
+    this.render();
+  }
+
+  /** The solution shown, or null. */
+  get solution(): Solution | null {
+    return this.current;
+  }
+
+  /** The angle convention shown. */
+  get convention(): AngleConvention {
+    return this.conventionValue;
+  }
+
+  set convention(value: AngleConvention) {
+    if (value === this.conventionValue) return;
+    this.conventionValue = value;
+    for (const [c, input] of this.conventionInputs) input.checked = c === value;
+    this.render();
+    this.dispatchEvent(new CustomEvent<AngleConvention>('convention', { detail: value }));
+  }
+
+  /** Shows a solution (fresh: clears the stale state), or nothing. */
+  setSolution(solution: Solution | null): void {
+    this.current = solution;
+    this.setStale(null);
+    this.render();
+  }
+
+  /** Marks the shown solution as out of date (input has an error), or clears the mark with null. */
+  setStale(reason: string | null): void {
+    this.element.classList.toggle('rt-stale', reason !== null && this.current !== null);
+    this.staleNote.textContent =
+      reason === null ? '' : `The input has an error; the last good solution is shown, dimmed. ${reason}`;
+  }
+
+  /** Whether the panel shows a stale solution. */
+  get stale(): boolean {
+    return this.element.classList.contains('rt-stale');
+  }
+
+  /** Detaches the panel from the page. */
+  dispose(): void {
+    this.element.remove();
+  }
+
+  private render(): void {
+    const conventionInfo = CONVENTIONS.find((c) => c.value === this.conventionValue);
+    this.conventionNote.textContent = conventionInfo?.note ?? '';
+    const s = this.current;
+    if (s === null) {
+      this.body.replaceChildren(h('p', { class: 'rt-muted rt-empty', text: 'No solution yet.' }));
+      return;
+    }
+    const u = this.units;
+    const angles = s.angles_arcsec[this.conventionValue];
+    const rows = h('tbody');
+    const section = (title: string): void => {
+      rows.append(h('tr', { class: 'rt-section' }, h('th', { text: title, attrs: { colspan: '2', scope: 'colgroup' } })));
+    };
+    const row = (label: string, ...cells: Node[]): void => {
+      rows.append(h('tr', {}, h('th', { text: label, attrs: { scope: 'row' } }), h('td', {}, ...cells)));
+    };
+
+    section('Transformation s = t + ρ·B·r');
+    row('scale ρ', this.value('scale', s.scale, fmt.scale(s.scale)), this.value('scale ppm', s.scale_ppm, fmt.ppm(s.scale_ppm), 'ppm'));
+    row(
+      'translation t',
+      this.value('tx', s.translation[0], fmt.length(s.translation[0]), u, 'tx'),
+      this.value('ty', s.translation[1], fmt.length(s.translation[1]), u, 'ty'),
+      this.value('tz', s.translation[2], fmt.length(s.translation[2]), u, 'tz'),
+    );
+    row(
+      'rotation angles',
+      this.value('rx', angles[0], fmt.arcsec(angles[0]), '″', 'rx'),
+      this.value('ry', angles[1], fmt.arcsec(angles[1]), '″', 'ry'),
+      this.value('rz', angles[2], fmt.arcsec(angles[2]), '″', 'rz'),
+    );
+    row(
+      'quaternion q',
+      ...s.quaternion.map((q, i) => this.value(`q${i}`, q, fmt.unit(q), undefined, `q${i}`)),
+    );
+    const matrix = h('table', { class: 'rt-matrix', attrs: { 'aria-label': 'rotation matrix B (row-major)' } });
+    s.rotation.forEach((line, i) => {
+      matrix.append(h('tr', {}, ...line.map((b, j) => h('td', {}, this.value(`B${i + 1}${j + 1}`, b, fmt.unit(b))))));
+    });
+    row('rotation matrix B', matrix);
+
+    section('Fit');
+    const sigmaUnits = s.sigma0_units === 'source' ? 'in source-system units' : 'in target-system units';
+    row('σ0', this.value('sigma0', s.sigma0, fmt.length(s.sigma0), `${u}, ${sigmaUnits}`));
+    row('RMS of |e|', this.value('rms', s.rms, fmt.length(s.rms), `${u}, in target-system units`));
+    row('redundancy (dof)', this.value('dof', s.dof, String(s.dof)), h('span', { class: 'rt-unit', text: `${s.used} pairs used` }));
+    row('k', this.value('k', s.k === 'inf' ? Infinity : s.k, fmt.k(s.k === 'inf' ? Infinity : s.k)), h('span', { class: 'rt-unit', text: `scale rule: ${s.scale_rule}` }));
+    row(
+      'eigenvalues of N',
+      ...s.eigenvalues.map((lambda, i) => this.value(`lambda${i + 1}`, lambda, fmt.general(lambda), undefined, `λ${i + 1}`)),
+    );
+    row('eigen-gap (λ1 − λ2)/λ1', this.value('eigen gap', s.eigen_gap, fmt.general(s.eigen_gap)));
+
+    const table = h('table', {}, rows);
+    const children: Node[] = [table];
+    if (s.warnings.length > 0) {
+      const list = h('ul', { class: 'rt-warnings', attrs: { 'aria-label': 'Warnings' } });
+      for (const warning of s.warnings) {
+        const text = warning.likely_swap ? `${warning.message} (likely: ${warning.likely_swap})` : warning.message;
+        list.append(h('li', { text: `⚠ ${text}` }));
+      }
+      children.push(list);
+    }
+    this.body.replaceChildren(...children);
+  }
+
+  /** A number with its unit and a copy button that copies the exact value. */
+  private value(name: string, value: number, text: string, unit?: string, prefix?: string): HTMLElement {
+    const wrap = h('span', { class: 'rt-value' });
+    if (prefix !== undefined) wrap.append(h('span', { class: 'rt-unit', text: `${prefix} =` }));
+    wrap.append(h('span', { class: 'rt-num', text, attrs: { 'data-name': name } }));
+    if (unit !== undefined) wrap.append(h('span', { class: 'rt-unit', text: unit }));
+    const button = h('button', { class: 'rt-copy', text: '⧉', attrs: { type: 'button', 'aria-label': `Copy ${name}`, title: `Copy ${name}` } });
+    button.addEventListener('click', () => {
+      void copyText(fmt.exact(value), this.element.getRootNode() as Node).then((ok) => {
+        button.textContent = ok ? '✓' : '✗';
+        this.status.textContent = ok ? `Copied ${name}: ${fmt.exact(value)}` : `Could not copy ${name}`;
+        setTimeout(() => {
+          button.textContent = '⧉';
+        }, 1200);
+      });
+    });
+    wrap.append(button);
+    return wrap;
+  }
+}

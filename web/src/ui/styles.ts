@@ -1,0 +1,106 @@
+/**
+ * The panels' stylesheet, themed through CSS custom properties (all with
+ * defaults): `--rototrans-font`, `--rototrans-mono`, `--rototrans-fg`,
+ * `--rototrans-bg`, `--rototrans-muted`, `--rototrans-border`,
+ * `--rototrans-accent`, `--rototrans-warn`, `--rototrans-worst`,
+ * `--rototrans-radius`, `--rototrans-table-height`.
+ * Adopted as a constructed stylesheet where supported (no inline `<style>`,
+ * so a strict `style-src` needs no exception), else as a `<style>` element.
+ */
+
+/** The CSS of all panels; every selector is under a `rt-` class. */
+export const PANEL_CSS = `
+.rt-panel {
+  font-family: var(--rototrans-font, system-ui, -apple-system, "Segoe UI", sans-serif);
+  font-size: var(--rototrans-font-size, 14px);
+  color: var(--rototrans-fg, #1b1f24);
+  background: var(--rototrans-bg, #ffffff);
+  border: 1px solid var(--rototrans-border, #d0d7de);
+  border-radius: var(--rototrans-radius, 6px);
+  padding: 0.6em 0.8em;
+  box-sizing: border-box;
+  min-width: 0;
+}
+.rt-panel h2 { font-size: 1em; margin: 0 0 0.4em; font-weight: 600; }
+.rt-panel :focus-visible { outline: 2px solid var(--rototrans-accent, #0969da); outline-offset: 1px; }
+.rt-panel button, .rt-panel input, .rt-panel select { font: inherit; color: inherit; }
+.rt-panel button {
+  background: var(--rototrans-button-bg, #f6f8fa); border: 1px solid var(--rototrans-border, #d0d7de);
+  border-radius: 4px; padding: 0.15em 0.5em; cursor: pointer;
+}
+.rt-panel button:hover { border-color: var(--rototrans-accent, #0969da); }
+.rt-panel button[aria-pressed="true"] { background: var(--rototrans-accent, #0969da); color: var(--rototrans-accent-fg, #fff); border-color: var(--rototrans-accent, #0969da); }
+.rt-panel input[type="text"] { border: 1px solid var(--rototrans-border, #d0d7de); border-radius: 4px; padding: 0.1em 0.3em; background: var(--rototrans-input-bg, #fff); }
+.rt-panel input[aria-invalid="true"] { border-color: var(--rototrans-warn, #cf222e); box-shadow: 0 0 0 1px var(--rototrans-warn, #cf222e); }
+.rt-muted { color: var(--rototrans-muted, #57606a); }
+.rt-num { font-family: var(--rototrans-mono, ui-monospace, "SFMono-Regular", Menlo, Consolas, monospace); font-variant-numeric: tabular-nums; white-space: nowrap; }
+.rt-error { color: var(--rototrans-warn, #cf222e); }
+.rt-visually-hidden { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; }
+
+/* ModelControls */
+.rt-controls { display: grid; gap: 0.5em; }
+.rt-controls fieldset { border: 0; margin: 0; padding: 0; min-width: 0; }
+.rt-controls legend { font-weight: 600; padding: 0; margin-bottom: 0.2em; }
+.rt-k-row { display: flex; align-items: center; gap: 0.5em; flex-wrap: wrap; }
+.rt-k-row input[type="range"] { flex: 1 1 10em; min-width: 8em; accent-color: var(--rototrans-accent, #0969da); }
+.rt-k-row input[type="text"] { width: 6em; }
+.rt-presets, .rt-scale-row { display: flex; gap: 0.4em; flex-wrap: wrap; align-items: center; }
+.rt-scale-row label { white-space: nowrap; }
+.rt-scale-row input[type="text"] { width: 8em; }
+
+/* ResultsPanel */
+.rt-results { position: relative; }
+.rt-results table { border-collapse: collapse; width: 100%; }
+.rt-results th { text-align: left; font-weight: 500; padding: 0.1em 0.6em 0.1em 0; vertical-align: top; white-space: nowrap; }
+.rt-results td { padding: 0.1em 0.4em 0.1em 0; vertical-align: top; }
+.rt-results .rt-section th[colspan] { padding-top: 0.5em; font-weight: 600; }
+.rt-value { display: inline-flex; align-items: baseline; gap: 0.25em; margin-right: 0.8em; }
+.rt-copy { font-size: 0.8em !important; padding: 0 0.3em !important; line-height: 1.3; opacity: 0.75; }
+.rt-copy:hover, .rt-copy:focus-visible { opacity: 1; }
+.rt-unit { color: var(--rototrans-muted, #57606a); white-space: nowrap; }
+.rt-matrix td { padding-right: 0.8em; }
+.rt-stale-note { display: none; margin: 0 0 0.4em; padding: 0.3em 0.5em; border-left: 3px solid var(--rototrans-warn, #cf222e); background: var(--rototrans-note-bg, #fff8f8); }
+.rt-results.rt-stale .rt-stale-note { display: block; }
+.rt-results.rt-stale .rt-body { opacity: 0.45; filter: grayscale(0.6); }
+.rt-warnings { margin: 0.4em 0 0; padding-left: 1.2em; color: var(--rototrans-warn, #9a6700); }
+.rt-convention { display: flex; gap: 0.8em; flex-wrap: wrap; margin: 0.2em 0; }
+.rt-empty { padding: 0.5em 0; }
+.rt-convention-note { margin: 0.2em 0; font-size: 0.9em; }
+
+/* PairsTable */
+.rt-table-scroll { height: var(--rototrans-table-height, 18rem); overflow: auto; position: relative; border-top: 1px solid var(--rototrans-border, #d0d7de); }
+.rt-pairs table { border-collapse: separate; border-spacing: 0; width: max-content; min-width: 100%; }
+.rt-pairs th, .rt-pairs td { padding: 0 0.45em; height: var(--rt-row-height, 28px); white-space: nowrap; text-align: right; border-bottom: 1px solid var(--rototrans-row-border, #eaeef2); box-sizing: border-box; }
+.rt-pairs td.rt-text, .rt-pairs th.rt-text { text-align: left; }
+.rt-pairs thead th { position: sticky; top: 0; background: var(--rototrans-head-bg, #f6f8fa); z-index: 1; font-weight: 600; }
+.rt-pairs thead button { border: 0 !important; background: none !important; padding: 0 !important; font-weight: 600; cursor: pointer; }
+.rt-pairs thead button::after { content: " ↕"; color: var(--rototrans-muted, #57606a); }
+.rt-pairs thead th[aria-sort="descending"] button::after { content: " ▼"; color: inherit; }
+.rt-pairs thead th[aria-sort="ascending"] button::after { content: " ▲"; color: inherit; }
+.rt-pairs tbody tr.rt-spacer td { padding: 0; border: 0; height: auto; }
+.rt-pairs tr.rt-excluded td { color: var(--rototrans-muted, #57606a); font-style: italic; }
+.rt-pairs tr.rt-worst td { font-weight: 700; background: var(--rototrans-worst, #fff1e5); }
+.rt-pairs tr.rt-selected td { box-shadow: inset 0 2px 0 var(--rototrans-accent, #0969da), inset 0 -2px 0 var(--rototrans-accent, #0969da); }
+.rt-pairs td input[type="text"] { width: 5em; text-align: right; padding: 0 0.2em; }
+.rt-pairs .rt-flag { text-align: left; }
+.rt-pairs-bar { display: flex; gap: 0.8em; align-items: baseline; flex-wrap: wrap; margin-bottom: 0.3em; }
+`;
+
+const adopted = new WeakMap<Document | ShadowRoot, Set<string>>();
+
+/** Adds `css` to a document or shadow root once (a constructed stylesheet when possible). */
+export function adoptStyles(root: Document | ShadowRoot, css: string = PANEL_CSS): void {
+  const done = adopted.get(root) ?? new Set<string>();
+  if (done.has(css)) return;
+  done.add(css);
+  adopted.set(root, done);
+  if ('adoptedStyleSheets' in root && typeof CSSStyleSheet === 'function' && 'replaceSync' in CSSStyleSheet.prototype) {
+    const sheet = new CSSStyleSheet();
+    sheet.replaceSync(css);
+    root.adoptedStyleSheets = [...root.adoptedStyleSheets, sheet];
+    return;
+  }
+  const style = document.createElement('style');
+  style.textContent = css;
+  (root instanceof Document ? root.head : root).appendChild(style);
+}

@@ -1,0 +1,66 @@
+/**
+ * The element's attributes as values: `k` ("1", "0.01", "inf", "∞"),
+ * `scale` (`estimated`, `horn`, `fixed`, `fixed=1.00001`) and `mode`
+ * (`full`, `compact`, `plot-only`). Parsers return an error message instead
+ * of throwing, so a bad attribute is reported, not fatal.
+ */
+
+import type { ScaleRule, SolveOptions } from '../lib/types';
+import { parseK, parsePositive } from '../ui/format';
+
+/** The layouts of the element. */
+export type Mode = 'full' | 'compact' | 'plot-only';
+
+/** The modes, first the default. */
+export const MODES: readonly Mode[] = ['full', 'compact', 'plot-only'];
+
+/** A parsed attribute: a value, or a message saying what is wrong. */
+export type Parsed<T> = { ok: true; value: T } | { ok: false; message: string };
+
+/** Parses the `k` attribute. */
+export function parseKAttribute(text: string): Parsed<number> {
+  const value = parseK(text);
+  return value === null
+    ? { ok: false, message: `attribute k="${text}": expected a number ≥ 0 or "inf"` }
+    : { ok: true, value };
+}
+
+/** Parses the `scale` attribute into the scale rule and, for `fixed=V`, the fixed scale. */
+export function parseScaleAttribute(text: string): Parsed<Pick<SolveOptions, 'scale' | 'fixedScale'>> {
+  const t = text.trim().toLowerCase();
+  if (t === 'estimated' || t === 'horn' || t === 'fixed') return { ok: true, value: { scale: t as ScaleRule } };
+  const match = /^fixed\s*=\s*(.+)$/.exec(t);
+  if (match?.[1] !== undefined) {
+    const value = parsePositive(match[1]);
+    if (value !== null) return { ok: true, value: { scale: 'fixed', fixedScale: value } };
+    return { ok: false, message: `attribute scale="${text}": the fixed scale must be a positive number` };
+  }
+  return { ok: false, message: `attribute scale="${text}": expected estimated, horn, fixed or fixed=<value>` };
+}
+
+/** Parses the `mode` attribute (null: the default, full). */
+export function parseModeAttribute(text: string | null): Parsed<Mode> {
+  if (text === null || text.trim() === '') return { ok: true, value: 'full' };
+  const t = text.trim().toLowerCase();
+  return (MODES as readonly string[]).includes(t)
+    ? { ok: true, value: t as Mode }
+    : { ok: false, message: `attribute mode="${text}": expected full, compact or plot-only` };
+}
+
+/** The `k` attribute text for a k. */
+export function formatKAttribute(k: number): string {
+  return k === Infinity ? 'inf' : String(k);
+}
+
+/** The `scale` attribute text for options. */
+export function formatScaleAttribute(options: Required<SolveOptions>): string {
+  return options.scale === 'fixed' ? `fixed=${options.fixedScale}` : options.scale;
+}
+
+/**
+ * Inline data as the element's text content: indentation from the HTML
+ * source is removed from every line (line numbers stay the same).
+ */
+export function inlineText(text: string): string {
+  return text.replace(/\r\n?/g, '\n').split('\n').map((line) => line.trim()).join('\n');
+}

@@ -1,0 +1,381 @@
+/**
+ * `<rototrans-solver>`: a solver in one tag. Data from the `src` URL, the
+ * `pairs` property, or the element's own text (hidden from view); options
+ * from the `k` and `scale` attributes, the `options` property, or the
+ * controls. Each instance has its own worker ({@link SolverClient}); on
+ * removal it terminates the worker (freeing its wasm memory) and disposes
+ * its plot (GPU buffers and WebGL context).
+ *
+ * Events (bubbling, composed): `solved` (detail: the Solution) and `error`
+ * (detail: the error; a ParseError has `line`, `column`, `table`).
+ */
+
+import type { PointPairs, Solution, SolveOptions } from '../lib/types';
+import type { ResidualPlot } from '../plot/index';
+import { ModelControls, type FullOptions } from '../ui/model-controls';
+import { PairsTable, type PairsChange } from '../ui/pairs-table';
+import { ResultsPanel } from '../ui/results-panel';
+import { adoptStyles, PANEL_CSS } from '../ui/styles';
+import { isSuperseded, SolverClient, type Progress } from '../worker/client';
+import {
+  formatKAttribute,
+  formatScaleAttribute,
+  inlineText,
+  parseKAttribute,
+  parseModeAttribute,
+  parseScaleAttribute,
+  type Mode,
+} from './attributes';
+import { describeError } from './describe-error';
+import { WIDGET_CSS } from './styles';
+
+/** Where the element's pairs came from. */
+type DataSource = 'none' | 'text' | 'src' | 'property';
+
+/** A bad attribute value; `attribute` names it. */
+export class AttributeError extends Error {
+  /** The attribute at fault. */
+  readonly attribute: string;
+
+  constructor(message: string, attribute: string) {
+    super(message);
+    this.name = 'AttributeError';
+    this.attribute = attribute;
+  }
+}
+
+const DEFAULTS: FullOptions = { k: 1, scale: 'estimated', fixedScale: 1 };
+
+/** The custom element class; registered as `rototrans-solver` by the entry module. */
+export class RototransSolverElement extends HTMLElement {
+  static readonly observedAttributes = ['k', 'scale', 'src', 'mode'];
+
+  readonly #root: ShadowRoot;
+  #options: FullOptions = { ...DEFAULTS };
+  #pairs: PointPairs | null = null;
+  #solution: Solution | null = null;
+  #source: DataSource = 'none';
+  #mode: Mode = 'full';
+  #client: SolverClient | null = null;
+  #controls: ModelControls | null = null;
+  #results: ResultsPanel | null = null;
+  #table: PairsTable | null = null;
+  #plot: ResidualPlot | null = null;
+  #plotBox: HTMLElement | null = null;
+  #status: HTMLElement | null = null;
+  #observer: MutationObserver | null = null;
+  #fetch: AbortController | null = null;
+  #solveQueued = false;
+  #reflecting = false;
+  #generation = 0;
+
+  constructor() {
+    super();
+    this.#root = this.attachShadow({ mode: 'open' });
+    adoptStyles(this.#root, PANEL_CSS);
+    adoptStyles(this.#root, WIDGET_CSS);
+  }
+
+  /** The point pairs (live: the table's edits change them). Setting them solves. */
+  get pairs(): PointPairs | null {
+    return this.#pairs;
+  }
+
+  set pairs(value: PointPairs | null) {
+    this.#source = value === null ? 'none' : 'property';
+    this.#fetch?.abort();
+    this.#setPairs(value);
+  }
+
+  /** The solve options (a copy). Setting them updates the `k` and `scale` attributes and solves. */
+  get options(): FullOptions {
+    return { ...this.#options };
+  }
+
+  set options(value: SolveOptions) {
+    this.#options = { ...this.#options, ...value };
+    if (this.#controls) this.#controls.value = this.#options;
+    this.#reflect();
+    this.#scheduleSolve();
+  }
+
+  /** The last good solution, or null. */
+  get solution(): Solution | null {
+    return this.#solution;
+  }
+
+  connectedCallback(): void {
+    this.#generation += 1;
+    this.#client = new SolverClient({ onProgress: (p) => this.#progress(p) });
+    const problems = this.#readAttributes();
+    this.#build();
+    for (const problem of problems) this.#fail(problem);
+    this.#observer = new MutationObserver(() => {
+      if (this.#source === 'text' || this.#source === 'none') this.#loadText();
+    });
+    this.#observer.observe(this, { childList: true, characterData: true, subtree: true });
+    if (this.#pairs !== null && this.#source === 'property') this.#setPairs(this.#pairs);
+    else this.#load();
+  }
+
+  disconnectedCallback(): void {
+    this.#generation += 1;
+    this.#observer?.disconnect();
+    this.#observer = null;
+    this.#fetch?.abort();
+    this.#fetch = null;
+    this.#client?.terminate();
+    this.#client = null;
+    this.#teardownPanels();
+  }
+
+  attributeChangedCallback(name: string, old: string | null, value: string | null): void {
+    if (this.#reflecting || old === value || !this.isConnected) return;
+    if (name === 'src') {
+      this.#load();
+    } else if (name === 'mode') {
+      const problems = this.#readAttributes();
+      this.#build();
+      this.#show();
+      for (const problem of problems) this.#fail(problem);
+    } else {
+      for (const problem of this.#readAttributes()) this.#fail(problem);
+      if (this.#controls) this.#controls.value = this.#options;
+      this.#scheduleSolve();
+    }
+  }
+
+  /** Reads k, scale and mode; returns what is wrong with them (a bad value keeps the previous one). */
+  #readAttributes(): Error[] {
+    const problems: Error[] = [];
+    const k = this.getAttribute('k');
+    if (k !== null) {
+      const parsed = parseKAttribute(k);
+      if (parsed.ok) this.#options.k = parsed.value;
+      else problems.push(new AttributeError(parsed.message, 'k'));
+    }
+    const scale = this.getAttribute('scale');
+    if (scale !== null) {
+      const parsed = parseScaleAttribute(scale);
+      if (parsed.ok) this.#options = { ...this.#options, ...parsed.value };
+      else problems.push(new AttributeError(parsed.message, 'scale'));
+    }
+    const mode = parseModeAttribute(this.getAttribute('mode'));
+    if (mode.ok) this.#mode = mode.value;
+    else problems.push(new AttributeError(mode.message, 'mode'));
+    return problems;
+  }
+
+  #reflect(): void {
+    this.#reflecting = true;
+    try {
+      this.setAttribute('k', formatKAttribute(this.#options.k));
+      this.setAttribute('scale', formatScaleAttribute(this.#options));
+    } finally {
+      this.#reflecting = false;
+    }
+  }
+
+  /** (Re)creates the panels for the current mode. */
+  #build(): void {
+    this.#teardownPanels();
+    const layout = document.createElement('div');
+    layout.className = 'rt-layout';
+    layout.dataset['mode'] = this.#mode;
+    const full = this.#mode === 'full';
+    if (full) {
+      this.#controls = new ModelControls(this.#options);
+      this.#controls.addEventListener('change', (event) => {
+        this.#options = { ...(event as CustomEvent<FullOptions>).detail };
+        this.#reflect();
+        this.#scheduleSolve();
+      });
+      layout.append(this.#controls.element);
+    }
+    if (this.#mode !== 'plot-only') {
+      this.#results = new ResultsPanel();
+      layout.append(this.#results.element);
+    }
+    this.#plotBox = document.createElement('div');
+    this.#plotBox.className = 'rt-plot';
+    this.#plotBox.setAttribute('part', 'plot');
+    layout.append(this.#plotBox);
+    if (full) {
+      this.#table = new PairsTable();
+      this.#table.addEventListener('change', (event) => this.#edited((event as CustomEvent<PairsChange>).detail));
+      layout.append(this.#table.element);
+    }
+    this.#status = document.createElement('div');
+    this.#status.className = 'rt-status';
+    this.#status.setAttribute('part', 'status');
+    this.#status.setAttribute('role', 'status');
+    layout.append(this.#status);
+    const wrap = document.createElement('div');
+    wrap.className = 'rt-wrap';
+    wrap.append(layout);
+    this.#root.replaceChildren(wrap);
+    this.#table?.setPairs(this.#pairs);
+    void this.#createPlot(this.#generation, this.#plotBox);
+  }
+
+  async #createPlot(generation: number, box: HTMLElement): Promise<void> {
+    const { ResidualPlot } = await import('../plot/index');
+    if (generation !== this.#generation || box !== this.#plotBox || !box.isConnected) return;
+    const plot = new ResidualPlot(box);
+    plot.addEventListener('select', (event) => {
+      const index = event.detail?.index;
+      if (index === undefined) return;
+      this.#table?.select(index);
+      this.#table?.scrollToIndex(index);
+    });
+    this.#plot = plot;
+    this.#showPlot();
+  }
+
+  #teardownPanels(): void {
+    this.#plot?.dispose();
+    this.#plot = null;
+    this.#controls?.dispose();
+    this.#results?.dispose();
+    this.#table?.dispose();
+    this.#controls = null;
+    this.#results = null;
+    this.#table = null;
+    this.#plotBox = null;
+    this.#status = null;
+    this.#root.replaceChildren();
+  }
+
+  /** Loads from `src` if set, else from the text content. */
+  #load(): void {
+    const src = this.getAttribute('src');
+    if (src !== null && src.trim() !== '') void this.#loadUrl(src);
+    else this.#loadText();
+  }
+
+  #loadText(): void {
+    if (this.getAttribute('src')) return;
+    const text = inlineText(this.textContent ?? '');
+    if (text.trim() === '') return;
+    this.#source = 'text';
+    void this.#parse(text);
+  }
+
+  async #loadUrl(src: string): Promise<void> {
+    this.#fetch?.abort();
+    const controller = new AbortController();
+    this.#fetch = controller;
+    this.#source = 'src';
+    this.#say(`loading ${src}…`);
+    let text: string;
+    try {
+      const url = new URL(src, this.ownerDocument.baseURI);
+      const response = await fetch(url, { signal: controller.signal });
+      if (!response.ok) throw new Error(`could not load ${src}: HTTP ${response.status} ${response.statusText}`.trim());
+      text = await response.text();
+    } catch (error) {
+      if (controller.signal.aborted) return;
+      this.#fail(error instanceof Error && error.message.startsWith('could not load') ? error : new Error(`could not load ${src}: ${String(error)}`));
+      return;
+    }
+    if (controller.signal.aborted) return;
+    await this.#parse(text);
+  }
+
+  async #parse(text: string): Promise<void> {
+    const client = this.#client;
+    if (client === null) return;
+    try {
+      const pairs = await client.parse(text);
+      if (client !== this.#client) return;
+      this.#setPairs(pairs);
+    } catch (error) {
+      if (!isSuperseded(error) && client === this.#client) this.#fail(error);
+    }
+  }
+
+  #setPairs(pairs: PointPairs | null): void {
+    this.#pairs = pairs;
+    this.#table?.setPairs(pairs);
+    if (pairs === null) {
+      this.#solution = null;
+      this.#show();
+      return;
+    }
+    this.#scheduleSolve();
+  }
+
+  #edited(change: PairsChange): void {
+    if (change.kind === 'weight' || change.kind === 'used') this.#scheduleSolve();
+  }
+
+  /** Solves once per task, however many changes came in. */
+  #scheduleSolve(): void {
+    if (this.#solveQueued) return;
+    this.#solveQueued = true;
+    queueMicrotask(() => {
+      this.#solveQueued = false;
+      void this.#solve();
+    });
+  }
+
+  async #solve(): Promise<void> {
+    const client = this.#client;
+    const pairs = this.#pairs;
+    if (client === null || pairs === null) return;
+    try {
+      const solution = await client.solve(pairs, this.#options);
+      if (client !== this.#client || pairs !== this.#pairs) return;
+      this.#solution = solution;
+      this.#say('');
+      this.#show();
+      this.dispatchEvent(new CustomEvent<Solution>('solved', { detail: solution, bubbles: true, composed: true }));
+    } catch (error) {
+      if (!isSuperseded(error) && client === this.#client) this.#fail(error);
+    }
+  }
+
+  /** Puts the current solution into every panel. */
+  #show(): void {
+    this.#results?.setSolution(this.#solution);
+    this.#table?.setSolution(this.#solution);
+    this.#showPlot();
+  }
+
+  #showPlot(): void {
+    const plot = this.#plot;
+    const s = this.#solution;
+    const pairs = this.#pairs;
+    if (plot === null || s === null || pairs === null || s.residuals.count !== pairs.count) return;
+    plot.setData({
+      count: pairs.count,
+      ids: pairs.ids,
+      target: pairs.target,
+      predicted: s.residuals.predicted,
+      misclosure: s.residuals.misclosure,
+      used: s.residuals.used,
+    });
+  }
+
+  #progress(progress: Progress): void {
+    if (progress.done >= progress.total) return;
+    const words = { loading: 'loading the solver…', parsing: 'parsing…', solving: 'solving…', applying: 'applying…' };
+    this.#say(words[progress.phase]);
+  }
+
+  #say(text: string, error = false): void {
+    if (this.#status === null) return;
+    this.#status.textContent = text;
+    this.#status.classList.toggle('rt-error', error);
+    this.#status.setAttribute('role', error ? 'alert' : 'status');
+  }
+
+  /** Reports an error: status line, stale results, `error` event. */
+  #fail(error: unknown): void {
+    const err = error instanceof Error ? error : new Error(String(error));
+    const text = describeError(err);
+    this.#say(text, true);
+    this.#results?.setStale(text);
+    this.dispatchEvent(new CustomEvent<Error>('error', { detail: err, bubbles: true, composed: true }));
+  }
+}

@@ -1,0 +1,331 @@
+//! What the command line asks for: `solve`, `apply`, `--help` or
+//! `--version`, with every flag checked and turned into a typed value.
+
+use super::args::{no_value, Arg, ArgCursor};
+use super::values::{parse_ids, parse_k, parse_scale};
+use super::CliError;
+use rototrans::Options;
+use std::path::PathBuf;
+
+/// Where an input comes from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Input {
+    /// Standard input, written `-`.
+    Stdin,
+    /// A file.
+    File(PathBuf),
+}
+
+impl Input {
+    fn from_arg(arg: &str) -> Self {
+        if arg == "-" {
+            Input::Stdin
+        } else {
+            Input::File(PathBuf::from(arg))
+        }
+    }
+
+    /// The name used in messages: the path as given, or `<stdin>`.
+    pub fn name(&self) -> String {
+        match self {
+            Input::Stdin => "<stdin>".into(),
+            Input::File(path) => path.display().to_string(),
+        }
+    }
+}
+
+/// The point pairs: one table of pairs, or two tables matched by id.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum PairsInput {
+    /// `id,x,y,z,X,Y,Z[,weight]`.
+    One(Input),
+    /// Source points and target points, matched by id.
+    Two {
+        /// The source table (`--source`).
+        source: Input,
+        /// The target table (`--target`).
+        target: Input,
+    },
+}
+
+/// `rototrans solve`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SolveArgs {
+    /// The point pairs.
+    pub input: PairsInput,
+    /// k and the scale rule.
+    pub options: Options,
+    /// Ids of the pairs left out of the fit (kept as checks).
+    pub exclude: Vec<String>,
+    /// Write the JSON solution instead of the table.
+    pub json: bool,
+    /// Write to this file instead of stdout.
+    pub output: Option<PathBuf>,
+}
+
+/// `rototrans apply`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ApplyArgs {
+    /// The saved solution (JSON).
+    pub solution: Input,
+    /// The points to transform.
+    pub points: Input,
+    /// Transform target to source instead.
+    pub inverse: bool,
+    /// Write to this file instead of stdout.
+    pub output: Option<PathBuf>,
+}
+
+/// One run of the program.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Command {
+    /// Print the usage text.
+    Help,
+    /// Print the version.
+    Version,
+    /// Estimate a transformation.
+    Solve(SolveArgs),
+    /// Transform points with a saved transformation.
+    Apply(ApplyArgs),
+}
+
+/// Reads the command from the arguments after the program name.
+pub fn parse_command(args: Vec<String>) -> Result<Command, CliError> {
+    let mut cursor = ArgCursor::new(args);
+    match cursor.next_arg() {
+        None => Err(CliError::Usage(
+            "missing command: solve or apply; see rototrans --help".into(),
+        )),
+        Some(Arg::Positional(name)) => match name.as_str() {
+            "solve" => parse_solve(cursor),
+            "apply" => parse_apply(cursor),
+            "help" => Ok(Command::Help),
+            _ => Err(CliError::Usage(format!(
+                "unknown command \"{name}\": expected solve or apply; see rototrans --help"
+            ))),
+        },
+        Some(Arg::Flag { name, inline }) => common_flag(&name, inline),
+    }
+}
+
+/// `--help` and `--version`, accepted everywhere; any other flag is unknown.
+fn common_flag(name: &str, inline: Option<String>) -> Result<Command, CliError> {
+    match name {
+        "--help" | "-h" => no_value(name, inline).map(|()| Command::Help),
+        "--version" | "-V" => no_value(name, inline).map(|()| Command::Version),
+        _ => Err(CliError::Usage(format!(
+            "{name}: unknown flag; see rototrans --help"
+        ))),
+    }
+}
+
+fn parse_solve(mut cursor: ArgCursor) -> Result<Command, CliError> {
+    let mut pairs = None;
+    let mut source = None;
+    let mut target = None;
+    let mut options = Options::default();
+    let mut exclude = Vec::new();
+    let mut json = false;
+    let mut output = None;
+    while let Some(arg) = cursor.next_arg() {
+        match arg {
+            Arg::Positional(arg) if pairs.is_none() => pairs = Some(Input::from_arg(&arg)),
+            Arg::Positional(arg) => return Err(unexpected("solve", &arg)),
+            Arg::Flag { name, inline } => match name.as_str() {
+                "--source" => source = Some(Input::from_arg(&cursor.value(&name, inline)?)),
+                "--target" => target = Some(Input::from_arg(&cursor.value(&name, inline)?)),
+                "--k" => options.k = parse_k(&cursor.value(&name, inline)?)?,
+                "--scale" => options.scale = parse_scale(&cursor.value(&name, inline)?)?,
+                "--exclude" => exclude.extend(parse_ids(&cursor.value(&name, inline)?)?),
+                "--json" => json = no_value(&name, inline).map(|()| true)?,
+                "-o" | "--output" => output = Some(PathBuf::from(cursor.value(&name, inline)?)),
+                _ => return common_flag(&name, inline),
+            },
+        }
+    }
+    let input = match (pairs, source, target) {
+        (Some(pairs), None, None) => PairsInput::One(pairs),
+        (None, Some(source), Some(target)) => {
+            if source == Input::Stdin && target == Input::Stdin {
+                return Err(CliError::Usage(
+                    "--source and --target cannot both be - (stdin)".into(),
+                ));
+            }
+            PairsInput::Two { source, target }
+        }
+        (None, None, None) => {
+            return Err(CliError::Usage(
+                "solve: missing input: give PAIRS.csv, or --source A --target B".into(),
+            ))
+        }
+        (None, Some(_), None) => {
+            return Err(CliError::Usage("--source: needs --target too".into()))
+        }
+        (None, None, Some(_)) => {
+            return Err(CliError::Usage("--target: needs --source too".into()))
+        }
+        (Some(_), _, _) => {
+            return Err(CliError::Usage(
+                "solve: give PAIRS.csv or --source and --target, not both".into(),
+            ))
+        }
+    };
+    Ok(Command::Solve(SolveArgs {
+        input,
+        options,
+        exclude,
+        json,
+        output,
+    }))
+}
+
+fn parse_apply(mut cursor: ArgCursor) -> Result<Command, CliError> {
+    let mut inputs = Vec::new();
+    let mut inverse = false;
+    let mut output = None;
+    while let Some(arg) = cursor.next_arg() {
+        match arg {
+            Arg::Positional(arg) if inputs.len() < 2 => inputs.push(Input::from_arg(&arg)),
+            Arg::Positional(arg) => return Err(unexpected("apply", &arg)),
+            Arg::Flag { name, inline } => match name.as_str() {
+                "--inverse" => inverse = no_value(&name, inline).map(|()| true)?,
+                "-o" | "--output" => output = Some(PathBuf::from(cursor.value(&name, inline)?)),
+                _ => return common_flag(&name, inline),
+            },
+        }
+    }
+    let mut inputs = inputs.into_iter();
+    match (inputs.next(), inputs.next()) {
+        (Some(Input::Stdin), Some(Input::Stdin)) => Err(CliError::Usage(
+            "apply: only one input can be - (stdin)".into(),
+        )),
+        (Some(solution), Some(points)) => Ok(Command::Apply(ApplyArgs {
+            solution,
+            points,
+            inverse,
+            output,
+        })),
+        (None, _) => Err(CliError::Usage(
+            "apply: missing SOLUTION.json and POINTS file".into(),
+        )),
+        (Some(_), None) => Err(CliError::Usage("apply: missing POINTS file".into())),
+    }
+}
+
+fn unexpected(command: &str, arg: &str) -> CliError {
+    CliError::Usage(format!("{command}: unexpected argument \"{arg}\""))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rototrans::ScaleRule;
+
+    fn parse(args: &[&str]) -> Result<Command, CliError> {
+        parse_command(args.iter().map(|a| a.to_string()).collect())
+    }
+
+    fn usage(args: &[&str]) -> String {
+        match parse(args) {
+            Err(CliError::Usage(message)) => message,
+            other => panic!("expected a usage error, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn solve_with_every_flag() {
+        let command = parse(&[
+            "solve",
+            "p.csv",
+            "--k",
+            "inf",
+            "--scale=fixed=2",
+            "--exclude",
+            "3,4",
+            "--exclude=9",
+            "--json",
+            "-o",
+            "out.json",
+        ]);
+        let expected = Command::Solve(SolveArgs {
+            input: PairsInput::One(Input::File("p.csv".into())),
+            options: Options::default()
+                .with_k(f64::INFINITY)
+                .with_scale(ScaleRule::Fixed(2.0)),
+            exclude: vec!["3".into(), "4".into(), "9".into()],
+            json: true,
+            output: Some("out.json".into()),
+        });
+        assert_eq!(command, Ok(expected));
+    }
+
+    #[test]
+    fn solve_defaults_and_stdin() {
+        let Ok(Command::Solve(args)) = parse(&["solve", "-"]) else {
+            panic!("solve - should parse");
+        };
+        assert_eq!(args.input, PairsInput::One(Input::Stdin));
+        assert_eq!(args.options, Options::default());
+        assert!(!args.json && args.exclude.is_empty() && args.output.is_none());
+    }
+
+    #[test]
+    fn solve_two_tables() {
+        let Ok(Command::Solve(args)) = parse(&["solve", "--source", "a.txt", "--target=b.txt"])
+        else {
+            panic!("two tables should parse");
+        };
+        assert_eq!(
+            args.input,
+            PairsInput::Two {
+                source: Input::File("a.txt".into()),
+                target: Input::File("b.txt".into()),
+            }
+        );
+    }
+
+    #[test]
+    fn solve_input_mistakes() {
+        assert!(usage(&["solve"]).contains("missing input"));
+        assert!(usage(&["solve", "--source", "a"]).starts_with("--source:"));
+        assert!(usage(&["solve", "p", "--target", "b", "--source", "a"]).contains("not both"));
+        assert!(usage(&["solve", "p", "q"]).contains("\"q\""));
+        assert!(usage(&["solve", "--source", "-", "--target", "-"]).contains("stdin"));
+    }
+
+    #[test]
+    fn flag_mistakes_name_the_flag() {
+        assert_eq!(
+            usage(&["solve", "p", "--k", "abc"]),
+            "--k: expected a number or inf, got \"abc\""
+        );
+        assert!(usage(&["solve", "p", "--bogus"]).starts_with("--bogus: unknown flag"));
+        assert!(usage(&["solve", "p", "--json=1"]).starts_with("--json:"));
+        assert_eq!(usage(&["solve", "p", "-o"]), "-o: missing value");
+    }
+
+    #[test]
+    fn commands_help_and_version() {
+        assert_eq!(parse(&["--help"]), Ok(Command::Help));
+        assert_eq!(parse(&["help"]), Ok(Command::Help));
+        assert_eq!(parse(&["solve", "--help"]), Ok(Command::Help));
+        assert_eq!(parse(&["--version"]), Ok(Command::Version));
+        assert!(usage(&[]).starts_with("missing command"));
+        assert!(usage(&["fly"]).contains("\"fly\""));
+    }
+
+    #[test]
+    fn apply_arguments() {
+        let command = parse(&["apply", "s.json", "-", "--inverse", "--output", "o.csv"]);
+        let expected = Command::Apply(ApplyArgs {
+            solution: Input::File("s.json".into()),
+            points: Input::Stdin,
+            inverse: true,
+            output: Some("o.csv".into()),
+        });
+        assert_eq!(command, Ok(expected));
+        assert!(usage(&["apply", "s.json"]).contains("missing POINTS"));
+        assert!(usage(&["apply", "-", "-"]).contains("stdin"));
+        assert!(usage(&["apply", "a", "b", "c"]).contains("\"c\""));
+    }
+}

@@ -1,0 +1,497 @@
+//! End-to-end tests of the `rototrans` command line: the built binary run
+//! on the fixture files in `tests/cli/`, its output checked against the
+//! library called in-process, and every error path checked for its exit
+//! code and its single line on stderr.
+
+// A test that cannot even run its fixture should stop right there, loudly.
+#![allow(clippy::expect_used)]
+
+use rototrans::parse::parse_pairs;
+use rototrans::{solution_json, solve, transform_from_json, Options, ScaleRule};
+use serde_json::Value;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+const BW: &str = "baden-wuerttemberg-7.csv";
+
+struct Run {
+    code: Option<i32>,
+    stdout: String,
+    stderr: String,
+}
+
+fn fixtures() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/cli")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-{}-{name}", std::process::id()))
+}
+
+fn run_with_stdin(args: &[&str], stdin: &str) -> Run {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rototrans"))
+        .args(args)
+        .current_dir(fixtures())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary starts");
+    if let Some(mut pipe) = child.stdin.take() {
+        pipe.write_all(stdin.as_bytes()).expect("stdin is written");
+    }
+    let output = child.wait_with_output().expect("the binary ends");
+    Run {
+        code: output.status.code(),
+        stdout: String::from_utf8(output.stdout).expect("stdout is UTF-8"),
+        stderr: String::from_utf8(output.stderr).expect("stderr is UTF-8"),
+    }
+}
+
+fn run(args: &[&str]) -> Run {
+    run_with_stdin(args, "")
+}
+
+fn succeeds(args: &[&str]) -> Run {
+    let run = run(args);
+    assert_eq!(run.code, Some(0), "{args:?} failed: {}", run.stderr);
+    run
+}
+
+/// Exit code `code` and exactly one line on stderr, starting with `prefix`.
+fn fails(args: &[&str], code: i32, prefix: &str) -> String {
+    let run = run(args);
+    assert_eq!(run.code, Some(code), "{args:?}: stderr {:?}", run.stderr);
+    assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
+    assert_eq!(run.stderr.lines().count(), 1, "one line: {:?}", run.stderr);
+    assert!(run.stderr.ends_with('\n'));
+    assert!(
+        run.stderr.starts_with(prefix),
+        "{args:?}: expected {prefix:?}, got {:?}",
+        run.stderr
+    );
+    assert!(run.stdout.is_empty(), "nothing on stdout: {:?}", run.stdout);
+    run.stderr
+}
+
+fn json(text: &str) -> Value {
+    serde_json::from_str(text).expect("the output is JSON")
+}
+
+fn in_process(file: &str, options: Options, exclude: &[&str]) -> Value {
+    let text = std::fs::read_to_string(fixtures().join(file)).expect("fixture");
+    let mut pairs = parse_pairs(&text).expect("fixture parses").pairs;
+    for pair in &mut pairs {
+        pair.used = !exclude.contains(&pair.id.as_str());
+    }
+    solution_json(&solve(&pairs, &options).expect("fixture solves"))
+}
+
+fn number(value: &Value) -> f64 {
+    value.as_f64().expect("a number")
+}
+
+fn close(a: f64, b: f64, tolerance: f64) -> bool {
+    (a - b).abs() <= tolerance * b.abs().max(1.0)
+}
+
+/// The CSV rows `id,X,Y,Z` after the comments and the header.
+fn csv_points(text: &str) -> Vec<(String, [f64; 3])> {
+    text.lines()
+        .filter(|line| !line.starts_with('#'))
+        .skip(1)
+        .map(|line| {
+            let fields: Vec<&str> = line.split(',').collect();
+            assert_eq!(fields.len(), 4, "{line}");
+            let n = |i: usize| fields[i].parse::<f64>().expect("a number");
+            (fields[0].to_string(), [n(1), n(2), n(3)])
+        })
+        .collect()
+}
+
+#[test]
+fn json_equals_the_library_in_process() {
+    let run = succeeds(&["solve", BW, "--json"]);
+    let expected = in_process(BW, Options::default(), &[]);
+    let pretty = serde_json::to_string_pretty(&expected).expect("serialises");
+    assert_eq!(run.stdout, format!("{pretty}\n"), "the very same document");
+    assert!(run.stderr.is_empty(), "no warnings: {}", run.stderr);
+
+    let doc = json(&run.stdout);
+    for key in [
+        "scale",
+        "scale_ppm",
+        "quaternion",
+        "rotation",
+        "translation",
+        "k",
+        "eigenvalues",
+        "sigma0",
+        "dof",
+        "warnings",
+    ] {
+        assert!(!doc[key].is_null(), "key {key}");
+    }
+    assert_eq!(
+        doc["angles_arcsec"]["position_vector"]
+            .as_array()
+            .map(Vec::len),
+        Some(3)
+    );
+    assert_eq!(
+        doc["angles_arcsec"]["coordinate_frame"]
+            .as_array()
+            .map(Vec::len),
+        Some(3)
+    );
+    let pairs = doc["pairs"].as_array().expect("pairs");
+    assert_eq!(pairs.len(), 7);
+    for pair in pairs {
+        for key in [
+            "id",
+            "used",
+            "misclosure",
+            "source_correction",
+            "target_correction",
+        ] {
+            assert!(!pair[key].is_null(), "pair key {key}");
+        }
+    }
+    assert_eq!(doc["k"], 1.0);
+    assert_eq!(doc["dof"], 14);
+    // A datum shift of a few ppm and under 2 arc-seconds, as the data set is known for.
+    assert!(number(&doc["scale_ppm"]).abs() < 20.0);
+    assert!(doc["angles_arcsec"]["position_vector"]
+        .as_array()
+        .expect("angles")
+        .iter()
+        .all(|a| number(a).abs() < 2.0));
+}
+
+#[test]
+fn table_reports_the_solution() {
+    let run = succeeds(&["solve", BW]);
+    let doc = in_process(BW, Options::default(), &[]);
+    let text = &run.stdout;
+    let scale = format!("{:.11}", number(&doc["scale"]));
+    let ppm = format!("{:.4}", number(&doc["scale_ppm"]));
+    for needle in [
+        "scale ρ",
+        scale.as_str(),
+        ppm.as_str(),
+        "translation b",
+        "rotation matrix B",
+        "quaternion q",
+        "Position Vector (EPSG 1033)",
+        "Coordinate Frame (EPSG 1032)",
+        "eigenvalues of N",
+        "dof                            14  (3n − 7, n = 7)",
+        "(source units)",
+        "warnings                       none",
+        "7 read, 7 used",
+    ] {
+        assert!(text.contains(needle), "missing {needle:?} in\n{text}");
+    }
+    // One row per pair, misclosures in millimetres.
+    for (i, pair) in doc["pairs"].as_array().expect("pairs").iter().enumerate() {
+        let id = pair["id"].as_str().expect("id");
+        let row = text
+            .lines()
+            .find(|l| l.split_whitespace().next() == Some(id) && l.contains("yes"))
+            .unwrap_or_else(|| panic!("no row for pair {i} in\n{text}"));
+        let dx = format!("{:.3}", number(&pair["misclosure"][0]));
+        assert!(row.contains(&dx), "{row} should hold dx {dx}");
+    }
+}
+
+#[test]
+fn stdin_gives_the_same_solution() {
+    let csv = std::fs::read_to_string(fixtures().join(BW)).expect("fixture");
+    let from_stdin = run_with_stdin(&["solve", "-", "--json"], &csv);
+    assert_eq!(from_stdin.code, Some(0), "{}", from_stdin.stderr);
+    assert_eq!(from_stdin.stdout, succeeds(&["solve", BW, "--json"]).stdout);
+}
+
+#[test]
+fn two_tables_match_by_id_and_list_the_unmatched() {
+    let args = [
+        "solve",
+        "--source",
+        "bw-source.txt",
+        "--target",
+        "bw-target.txt",
+    ];
+    let doc = json(&succeeds(&[&args[..], &["--json"]].concat()).stdout);
+    let one = in_process(BW, Options::default(), &[]);
+    assert_eq!(doc["pairs"].as_array().map(Vec::len), Some(7));
+    assert!(close(number(&doc["scale"]), number(&one["scale"]), 1e-12));
+    for i in 0..3 {
+        let (a, b) = (&doc["translation"][i], &one["translation"][i]);
+        assert!(
+            close(number(a), number(b), 1e-9),
+            "translation {i}: {a} vs {b}"
+        );
+    }
+    let table = succeeds(&args).stdout;
+    assert!(table.contains("\"8\"  bw-source.txt line 10"), "{table}");
+    assert!(table.contains("\"9\"  bw-target.txt line 5"), "{table}");
+    let warned = run(&[&args[..], &["--json"]].concat()).stderr;
+    assert!(
+        warned.contains("no partner") && warned.contains("\"9\""),
+        "{warned}"
+    );
+}
+
+#[test]
+fn k_inf_is_written_as_the_string_inf() {
+    let doc = json(&succeeds(&["solve", BW, "--k", "inf", "--json"]).stdout);
+    assert_eq!(doc["k"], "inf");
+    let expected = in_process(BW, Options::default().with_k(f64::INFINITY), &[]);
+    assert_eq!(doc["scale"], expected["scale"]);
+    assert_ne!(
+        doc["scale"],
+        in_process(BW, Options::default(), &[])["scale"]
+    );
+    assert!(succeeds(&["solve", BW, "--k=inf"])
+        .stdout
+        .contains("target exact"));
+}
+
+#[test]
+fn fixed_scale_has_3n_minus_6_dof() {
+    let doc = json(&succeeds(&["solve", BW, "--scale", "fixed", "--json"]).stdout);
+    assert_eq!(doc["scale"], 1.0);
+    assert_eq!(doc["dof"], 15);
+    assert_eq!(doc["scale_rule"], "fixed");
+    let doc = json(&succeeds(&["solve", BW, "--scale=fixed=1.00001", "--json"]).stdout);
+    assert_eq!(doc["scale"], 1.00001);
+    let horn = json(&succeeds(&["solve", BW, "--scale", "horn", "--json"]).stdout);
+    let expected = in_process(BW, Options::default().with_scale(ScaleRule::Horn), &[]);
+    assert_eq!(horn["scale"], expected["scale"]);
+    assert_eq!(horn["dof"], 14);
+}
+
+#[test]
+fn excluded_pairs_become_checks() {
+    let doc = json(&succeeds(&["solve", BW, "--exclude", "1,6", "--json"]).stdout);
+    assert_eq!(doc["dof"], 8);
+    assert_eq!(doc["used"], 5);
+    let used: Vec<(String, bool)> = doc["pairs"]
+        .as_array()
+        .expect("pairs")
+        .iter()
+        .map(|p| {
+            (
+                p["id"].as_str().unwrap_or("").to_string(),
+                p["used"] == true,
+            )
+        })
+        .collect();
+    assert_eq!(used.len(), 7, "excluded pairs stay in the list");
+    for (id, is_used) in &used {
+        assert_eq!(*is_used, id != "1" && id != "6", "pair {id}");
+    }
+    let expected = in_process(BW, Options::default(), &["1", "6"]);
+    assert_eq!(doc["scale"], expected["scale"]);
+    let table = succeeds(&["solve", BW, "--exclude=1", "--exclude", "6"]).stdout;
+    let checks = table
+        .lines()
+        .filter(|l| l.split_whitespace().nth(1) == Some("check"))
+        .count();
+    assert_eq!(checks, 2, "{table}");
+    assert!(table.contains("7 read, 5 used"));
+}
+
+#[test]
+fn apply_forward_then_inverse_recovers_the_points() {
+    let solution = scratch("solution.json");
+    let forward = scratch("forward.csv");
+    let back = scratch("back.csv");
+    let path = |p: &PathBuf| p.to_str().expect("UTF-8 path").to_string();
+    let run = succeeds(&["solve", BW, "--json", "-o", &path(&solution)]);
+    assert!(run.stdout.is_empty());
+    succeeds(&[
+        "apply",
+        &path(&solution),
+        "points.csv",
+        "-o",
+        &path(&forward),
+    ]);
+    succeeds(&[
+        "apply",
+        &path(&solution),
+        &path(&forward),
+        "--inverse",
+        "-o",
+        &path(&back),
+    ]);
+
+    let forward_text = std::fs::read_to_string(&forward).expect("forward output");
+    assert!(forward_text.starts_with("id,X,Y,Z\n"), "{forward_text}");
+    let saved = json(&std::fs::read_to_string(&solution).expect("solution"));
+    let transform = transform_from_json(&saved).expect("a transform");
+    let input =
+        csv_points(&std::fs::read_to_string(fixtures().join("points.csv")).expect("fixture"));
+    let output = csv_points(&forward_text);
+    assert_eq!(output.len(), 4);
+    for ((id, r), (out_id, s)) in input.iter().zip(&output) {
+        assert_eq!(id, out_id);
+        assert_eq!(transform.apply(*r), *s, "full precision for {id}");
+    }
+    // Stations 1..3 land on their WGS 84 coordinates within the misclosure.
+    assert!((output[0].1[0] - 4157870.237).abs() < 0.3);
+
+    let back_text = std::fs::read_to_string(&back).expect("inverse output");
+    assert!(back_text.starts_with("id,x,y,z\n"), "{back_text}");
+    for ((id, r), (_, again)) in input.iter().zip(csv_points(&back_text)) {
+        for axis in 0..3 {
+            assert!(
+                (r[axis] - again[axis]).abs() < 1e-6,
+                "{id}: {r:?} vs {again:?}"
+            );
+        }
+    }
+    for file in [solution, forward, back] {
+        let _ = std::fs::remove_file(file);
+    }
+}
+
+#[test]
+fn apply_reads_points_from_stdin() {
+    let solution = scratch("stdin-solution.json");
+    let path = solution.to_str().expect("UTF-8 path");
+    succeeds(&["solve", BW, "--json", "-o", path]);
+    let points = "id,x,y,z\nA,4157222.543,664789.307,4774952.099\n";
+    let run = run_with_stdin(&["apply", path, "-"], points);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert_eq!(csv_points(&run.stdout).len(), 1);
+    assert!(run.stdout.contains("\nA,4157870."), "{}", run.stdout);
+    let _ = std::fs::remove_file(solution);
+}
+
+#[test]
+fn help_and_version() {
+    let help = succeeds(&["--help"]).stdout;
+    assert!(help.contains("rototrans solve PAIRS.csv") && help.contains("--exclude"));
+    let version = succeeds(&["--version"]).stdout;
+    assert_eq!(
+        version,
+        format!("rototrans {}\n", env!("CARGO_PKG_VERSION"))
+    );
+}
+
+#[test]
+fn missing_file_is_a_data_error() {
+    let message = fails(&["solve", "missing.csv"], 1, "rototrans: missing.csv: ");
+    assert!(message.contains("no such file"), "{message}");
+    fails(
+        &["apply", "missing.json", "points.csv"],
+        1,
+        "rototrans: missing.json: ",
+    );
+}
+
+#[test]
+fn bad_flags_are_usage_errors() {
+    fails(
+        &["solve", BW, "--bogus"],
+        2,
+        "rototrans: --bogus: unknown flag",
+    );
+    fails(
+        &["solve", BW, "--json=yes"],
+        2,
+        "rototrans: --json: takes no value",
+    );
+    fails(&["solve", BW, "-o"], 2, "rototrans: -o: missing value");
+    fails(&["solve"], 2, "rototrans: solve: missing input");
+    fails(
+        &["frobnicate"],
+        2,
+        "rototrans: unknown command \"frobnicate\"",
+    );
+    fails(&[], 2, "rototrans: missing command");
+    fails(&["solve", BW, "--scale", "big"], 2, "rototrans: --scale: ");
+    fails(&["apply", "x.json"], 2, "rototrans: apply: missing POINTS");
+}
+
+#[test]
+fn bad_k_names_the_flag_and_the_value() {
+    let message = fails(&["solve", BW, "--k", "abc"], 2, "rototrans: --k: ");
+    assert_eq!(
+        message,
+        "rototrans: --k: expected a number or inf, got \"abc\"\n"
+    );
+    fails(
+        &["solve", BW, "--k", "-1"],
+        2,
+        "rototrans: --k: must be 0 or more",
+    );
+}
+
+#[test]
+fn unknown_exclude_ids_are_named() {
+    let message = fails(
+        &["solve", BW, "--exclude", "3,X9,Y"],
+        2,
+        "rototrans: --exclude: ",
+    );
+    assert!(message.contains("\"X9\", \"Y\""), "{message}");
+    assert!(!message.contains("\"3\""), "{message}");
+}
+
+#[test]
+fn parse_errors_name_file_line_and_column() {
+    fails(
+        &["solve", "bad-number.csv"],
+        1,
+        "rototrans: bad-number.csv: line 4, column 3: ",
+    );
+    fails(
+        &["apply", "bad-solution.json", "points.csv"],
+        1,
+        "rototrans: bad-solution.json: line 4, column ",
+    );
+    fails(
+        &["apply", BW, "points.csv"],
+        1,
+        "rototrans: baden-wuerttemberg-7.csv: line 1, column 1: ",
+    );
+}
+
+#[test]
+fn too_few_pairs_is_a_data_error() {
+    let message = fails(&["solve", "two-pairs.csv"], 1, "rototrans: two-pairs.csv: ");
+    assert!(message.contains("at least 3"), "{message}");
+    fails(
+        &["solve", BW, "--exclude", "1,2,3,4,5"],
+        1,
+        "rototrans: baden-wuerttemberg-7.csv: at least 3",
+    );
+}
+
+#[test]
+fn a_closed_stdout_pipe_is_not_a_panic() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rototrans"))
+        .args(["solve", BW])
+        .current_dir(fixtures())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary starts");
+    drop(child.stdout.take());
+    let output = child.wait_with_output().expect("the binary ends");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(output.status.code(), Some(0), "{stderr}");
+}
+
+#[test]
+fn unwritable_output_is_a_data_error() {
+    fails(
+        &["solve", BW, "-o", "/nonexistent-dir/out.txt"],
+        1,
+        "rototrans: /nonexistent-dir/out.txt: cannot write: ",
+    );
+}

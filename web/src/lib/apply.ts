@@ -1,0 +1,65 @@
+/**
+ * `apply`: a solved (or any) similarity transformation on further points,
+ * forward `s = b + ρBr` or inverse `r = ρ⁻¹Bᵀ(s − b)`.
+ */
+
+import { ApplyError, fromRaw } from './errors.js';
+import { binding } from './raw.js';
+import type { Transform } from './types.js';
+
+/** Options of {@link apply}. */
+export interface ApplyOptions {
+  /** Apply the inverse, target to source. Default false. */
+  inverse?: boolean;
+}
+
+/**
+ * The images of `points` under `transform`: a {@link Solution} or any
+ * {@link Transform} (its `scale`, `quaternion` and `translation` are used;
+ * `rotation` follows from the quaternion).
+ *
+ * @param points interleaved x,y,z (length 3n) or an array of [x, y, z].
+ * @returns the images, interleaved (length 3n).
+ * @throws {ApplyError} for a bad transformation, a point that is not three
+ *   numbers, or a coordinate that is not finite (the point is named).
+ * @throws {NotInitializedError} before {@link init} has finished.
+ */
+export function apply(
+  transform: Transform,
+  points: Float64Array | ArrayLike<number> | ReadonlyArray<ArrayLike<number>>,
+  options: ApplyOptions = {},
+): Float64Array {
+  const raw = binding('apply');
+  const document = JSON.stringify({
+    scale: transform.scale,
+    quaternion: transform.quaternion,
+    translation: transform.translation,
+  });
+  const flat = interleaved(points);
+  try {
+    return raw.apply(document, flat, options.inverse === true);
+  } catch (thrown) {
+    throw fromRaw(thrown, 'apply');
+  }
+}
+
+function interleaved(points: Float64Array | ArrayLike<number> | ReadonlyArray<ArrayLike<number>>): Float64Array {
+  if (points instanceof Float64Array) return points;
+  const first: unknown = points.length > 0 ? points[0] : undefined;
+  if (typeof first !== 'object' || first === null) return Float64Array.from(points as ArrayLike<number>);
+  const nested = points as ReadonlyArray<ArrayLike<number>>;
+  const flat = new Float64Array(3 * nested.length);
+  nested.forEach((point, index) => {
+    if (point?.length !== 3) {
+      throw new ApplyError(
+        `point ${index + 1}: expected 3 coordinates, got ${String(point?.length)}`,
+        'points',
+        index + 1,
+      );
+    }
+    flat[3 * index] = Number(point[0]);
+    flat[3 * index + 1] = Number(point[1]);
+    flat[3 * index + 2] = Number(point[2]);
+  });
+  return flat;
+}

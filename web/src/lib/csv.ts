@@ -1,0 +1,70 @@
+/**
+ * The residual table as CSV: a header and one row per pair, in input
+ * order, comma-separated, ids quoted when they need it (RFC 4180).
+ * Source quantities use lower-case axes (x, y, z), target quantities
+ * upper-case (X, Y, Z), as in the input tables.
+ */
+
+import { vec3 } from './document.js';
+import type { Solution } from './types.js';
+
+/** The columns of {@link residualsCsv}, in order. */
+export const RESIDUAL_COLUMNS: readonly string[] = Object.freeze([
+  'id',
+  'used',
+  'weight',
+  'predicted_X',
+  'predicted_Y',
+  'predicted_Z',
+  'misclosure_X',
+  'misclosure_Y',
+  'misclosure_Z',
+  'misclosure_norm',
+  'source_correction_x',
+  'source_correction_y',
+  'source_correction_z',
+  'source_correction_norm',
+  'target_correction_X',
+  'target_correction_Y',
+  'target_correction_Z',
+  'target_correction_norm',
+]);
+
+/**
+ * The residual table of `solution` as CSV text (lines end in `\n`): `used`
+ * is 1 or 0; numbers are written in full precision (shortest round trip).
+ */
+export function residualsCsv(solution: Solution): string {
+  const r = solution.residuals;
+  const lines: string[] = [RESIDUAL_COLUMNS.join(',')];
+  for (let i = 0; i < r.count; i++) {
+    const [ex, ey, ez] = vec3(r.misclosure, i);
+    const [vx, vy, vz] = vec3(r.sourceCorrection, i);
+    const [wx, wy, wz] = vec3(r.targetCorrection, i);
+    const row: Array<string | number> = [
+      quote(r.ids[i] ?? ''),
+      r.used[i] === 0 ? 0 : 1,
+      r.weights[i] ?? 1,
+      ...vec3(r.predicted, i),
+      ex,
+      ey,
+      ez,
+      r.misclosureNorm[i] ?? Math.hypot(ex, ey, ez),
+      vx,
+      vy,
+      vz,
+      r.sourceCorrectionNorm?.[i] ?? Math.hypot(vx, vy, vz),
+      wx,
+      wy,
+      wz,
+      r.targetCorrectionNorm?.[i] ?? Math.hypot(wx, wy, wz),
+    ];
+    lines.push(row.join(','));
+  }
+  return lines.join('\n') + '\n';
+}
+
+/** A CSV field, quoted when it holds a comma, quote, line break or edge space. */
+function quote(field: string): string {
+  return /[",\r\n]|^\s|\s$/.test(field) ? `"${field.replaceAll('"', '""')}"` : field;
+}

@@ -1,0 +1,53 @@
+/**
+ * The solution as the JSON document of schema `rototrans.solution/1`, the
+ * same keys and values as `rototrans solve --json` writes: the summary and
+ * one object per pair. Keys are in the order the core writes them
+ * (alphabetical), so a serialised document reads like the command line's.
+ */
+
+import type { PairDocument, Residuals, Solution, SolutionDocument, Vec3 } from './types.js';
+
+/**
+ * The solution document, ready for `JSON.stringify`: the summary keys of
+ * `solution` plus `pairs`, one entry per input pair, in input order.
+ * (`k` stays as the solution has it: a number, or "inf".)
+ */
+export function toSolutionDocument(solution: Solution): SolutionDocument {
+  const { residuals, ...summary } = solution;
+  const entries: Array<[string, unknown]> = Object.entries(summary);
+  entries.push(['pairs', pairDocuments(residuals)]);
+  entries.sort(([a], [b]) => (a < b ? -1 : a > b ? 1 : 0));
+  return Object.fromEntries(entries) as unknown as SolutionDocument;
+}
+
+/** The pairs of the document, keys in the core's (alphabetical) order. */
+function pairDocuments(residuals: Residuals): PairDocument[] {
+  const out: PairDocument[] = new Array<PairDocument>(residuals.count);
+  for (let i = 0; i < residuals.count; i++) {
+    const misclosure = vec3(residuals.misclosure, i);
+    const sourceCorrection = vec3(residuals.sourceCorrection, i);
+    const targetCorrection = vec3(residuals.targetCorrection, i);
+    out[i] = {
+      id: residuals.ids[i] ?? '',
+      misclosure,
+      misclosure_norm: residuals.misclosureNorm[i] ?? norm(misclosure),
+      predicted: vec3(residuals.predicted, i),
+      source_correction: sourceCorrection,
+      source_correction_norm: residuals.sourceCorrectionNorm?.[i] ?? norm(sourceCorrection),
+      target_correction: targetCorrection,
+      target_correction_norm: residuals.targetCorrectionNorm?.[i] ?? norm(targetCorrection),
+      used: residuals.used[i] !== 0,
+      weight: residuals.weights[i] ?? 1,
+    };
+  }
+  return out;
+}
+
+/** Point `i` of an interleaved array. */
+export function vec3(values: Float64Array, i: number): Vec3 {
+  return [values[3 * i] ?? NaN, values[3 * i + 1] ?? NaN, values[3 * i + 2] ?? NaN];
+}
+
+function norm([x, y, z]: Vec3): number {
+  return Math.sqrt(x * x + y * y + z * z);
+}

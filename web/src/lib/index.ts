@@ -1,0 +1,33 @@
+/**
+ * rototrans: the 3D roto-translation with scale (7-parameter similarity,
+ * "Helmert") between two sets of corresponding points, solved in closed
+ * form as Sansò (1976) does it, in Rust compiled to WebAssembly.
+ *
+ * ```ts
+ * import { init, parse, solve, apply } from 'rototrans';
+ * await init();
+ * const solution = solve(parse(csvText), { k: 1 });
+ * const targets = apply(solution, [[4157222.5, 664789.3, 4774952.1]]);
+ * ```
+ *
+ * The public API, all of it: nothing of the wasm binding shows through.
+ */
+
+export { init, type InitInput } from './init.js';
+export { parse, parsePoints, parseTables, type ParseOptions } from './parse.js';
+export { solve } from './solve.js';
+export { DEFAULT_OPTIONS } from './options.js';
+export { apply, type ApplyOptions } from './apply.js';
+export { toSolutionDocument } from './document.js';
+export { residualsCsv, RESIDUAL_COLUMNS } from './csv.js';
+export {
+  ApplyError,
+  NotInitializedError,
+  ParseError,
+  RototransError,
+  SolveError,
+  type SolveErrorCode,
+  type SolveErrorPlace,
+  type TableName,
+} from './errors.js';
+export type * from './types.js';

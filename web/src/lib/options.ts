@@ -1,0 +1,12 @@
+/**
+ * The solve options and their one default each.
+ */
+
+import type { SolveOptions } from './types.js';
+
+/** The default of every solve option: k = 1 (both systems equally precise), the estimated scale; fixedScale 1 (rigid) applies when scale = 'fixed'. */
+export const DEFAULT_OPTIONS: Readonly<Required<SolveOptions>> = Object.freeze({
+  k: 1,
+  scale: 'estimated',
+  fixedScale: 1,
+});

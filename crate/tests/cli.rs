@@ -88,6 +88,13 @@ fn in_process(file: &str, options: Options, exclude: &[&str]) -> Value {
     solution_json(&solve(&pairs, &options).expect("fixture solves"))
 }
 
+/// The output is the in-process document, byte for byte (parsing it back
+/// would not do: serde_json may read a float one unit in the last place off).
+fn same_document(stdout: &str, expected: &Value) {
+    let pretty = serde_json::to_string_pretty(expected).expect("serialises");
+    assert_eq!(stdout, format!("{pretty}\n"), "the very same document");
+}
+
 fn number(value: &Value) -> f64 {
     value.as_f64().expect("a number")
 }
@@ -114,8 +121,7 @@ fn csv_points(text: &str) -> Vec<(String, [f64; 3])> {
 fn json_equals_the_library_in_process() {
     let run = succeeds(&["solve", BW, "--json"]);
     let expected = in_process(BW, Options::default(), &[]);
-    let pretty = serde_json::to_string_pretty(&expected).expect("serialises");
-    assert_eq!(run.stdout, format!("{pretty}\n"), "the very same document");
+    same_document(&run.stdout, &expected);
     assert!(run.stderr.is_empty(), "no warnings: {}", run.stderr);
 
     let doc = json(&run.stdout);
@@ -493,5 +499,57 @@ fn unwritable_output_is_a_data_error() {
         &["solve", BW, "-o", "/nonexistent-dir/out.txt"],
         1,
         "rototrans: /nonexistent-dir/out.txt: cannot write: ",
+    );
+}
+
+#[test]
+fn weights_are_used_and_shown() {
+    let run = succeeds(&["solve", "bw-weighted.csv", "--json"]);
+    let expected = in_process("bw-weighted.csv", Options::default(), &[]);
+    same_document(&run.stdout, &expected);
+    let doc = json(&run.stdout);
+    assert_eq!(doc["weight_sum"], 7.5);
+    assert_ne!(
+        doc["scale"],
+        in_process(BW, Options::default(), &[])["scale"]
+    );
+    let table = succeeds(&["solve", "bw-weighted.csv"]).stdout;
+    let header = table.lines().find(|l| l.contains("id  used")).unwrap_or("");
+    assert!(header.contains("weight"), "{table}");
+    let row = table
+        .lines()
+        .find(|l| l.trim_start().starts_with("7 "))
+        .unwrap_or("");
+    assert!(row.contains(" 0.5 "), "{row}");
+}
+
+#[test]
+fn warnings_are_said_in_words_without_changing_the_exit_code() {
+    let table = succeeds(&["solve", "bw-mirror.csv"]).stdout;
+    let warning = table.lines().find(|l| l.contains("warning ")).unwrap_or("");
+    assert!(warning.contains("mirror image"), "{table}");
+    assert!(warning.contains("exchange x and y"), "{warning}");
+    let run = succeeds(&["solve", "bw-mirror.csv", "--json"]);
+    assert_eq!(json(&run.stdout)["warnings"][0]["code"], "mirror-image");
+    assert!(
+        run.stderr.starts_with("rototrans: warning: "),
+        "{}",
+        run.stderr
+    );
+    assert!(!run.stderr.contains("panicked"));
+}
+
+#[test]
+fn bad_weight_names_line_and_column() {
+    let csv = std::fs::read_to_string(fixtures().join("bw-weighted.csv")).expect("fixture");
+    let csv = csv.replace(",0.5\n", ",0\n");
+    let run = run_with_stdin(&["solve", "-"], &csv);
+    assert_eq!(run.code, Some(1));
+    assert_eq!(run.stderr.lines().count(), 1, "{}", run.stderr);
+    assert!(
+        run.stderr
+            .starts_with("rototrans: <stdin>: line 9, column 8: "),
+        "{}",
+        run.stderr
     );
 }

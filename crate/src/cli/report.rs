@@ -200,7 +200,7 @@ fn pairs(
             if pair.used { "yes" } else { "check" }.to_string(),
         ];
         if context.has_weights {
-            cells.push(significant(pair.weight, 6));
+            cells.push(round_trip(pair.weight));
         }
         let e = &pair.misclosure;
         cells.extend([e.x, e.y, e.z, e.norm()].map(|v| fixed(v, target_decimals)));

@@ -25,7 +25,7 @@ pub(crate) enum Delimiter {
     Comma,
     /// `;`
     Semicolon,
-    /// One tab per field boundary (empty fields are possible).
+    /// Tabs; a run of tabs counts as one, spaces may occur inside a field.
     Tab,
     /// Runs of spaces and tabs.
     Whitespace,

@@ -1,8 +1,10 @@
 //! Splitting one line into fields: delimiters, `"…"` quotes with `""` for a
 //! quote inside, and `#` comments.
 //!
-//! Spaces (and, unless the delimiter is a tab, tabs) around a field are not
-//! part of it. A field that begins with `"` runs to the next lone `"`; only
+//! Spaces and tabs around a field are not part of it. Tabs, like spaces
+//! in whitespace-separated text, come in runs: several count as one
+//! separator, so tab-aligned columns read well (and an empty field can only
+//! be written as `""`); commas and semicolons separate one field each. A field that begins with `"` runs to the next lone `"`; only
 //! blanks may follow before the next delimiter. `#` outside quotes starts a
 //! comment that runs to the end of the line. A quoted field cannot span
 //! lines. Fields borrow from the text; only a field with `""` in it is
@@ -23,8 +25,8 @@ pub(crate) struct Field<'a> {
 }
 
 /// Splits `line` (number `line_number`) into `fields`, which is cleared
-/// first. A blank or comment-only line gives no fields with whitespace as the
-/// delimiter and one empty field otherwise.
+/// first. A blank or comment-only line gives no fields with tabs or
+/// whitespace as the delimiter and one empty field otherwise.
 pub(crate) fn split<'a>(
     line_number: usize,
     line: &'a str,
@@ -33,17 +35,19 @@ pub(crate) fn split<'a>(
 ) -> Result<(), ParseError> {
     fields.clear();
     let bytes = line.as_bytes();
-    let blank = |b: u8| b == b' ' || (b == b'\t' && delimiter != Delimiter::Tab);
+    let blank = |b: u8| b == b' ' || b == b'\t';
     let ends_field = |b: u8| match delimiter.byte() {
         Some(d) => b == d || b == b'#',
-        None => b == b' ' || b == b'\t' || b == b'#',
+        None => blank(b) || b == b'#',
     };
+    // Tabs and whitespace come in runs; commas and semicolons one per field.
+    let runs = matches!(delimiter, Delimiter::Tab | Delimiter::Whitespace);
     let mut i = 0;
     loop {
         while i < bytes.len() && blank(bytes[i]) {
             i += 1;
         }
-        if delimiter == Delimiter::Whitespace && (i == bytes.len() || bytes[i] == b'#') {
+        if runs && (i == bytes.len() || bytes[i] == b'#') {
             return Ok(());
         }
         let column = fields.len() + 1;
@@ -52,12 +56,12 @@ pub(crate) fn split<'a>(
                 ParseError::at(line_number, column, "a quote is opened but not closed")
             })?;
             i = after;
+            let mut crossed_separator = false;
             while i < bytes.len() && blank(bytes[i]) {
+                crossed_separator |= delimiter.byte().is_none_or(|d| bytes[i] == d);
                 i += 1;
             }
-            let separated = i == bytes.len()
-                || ends_field(bytes[i])
-                || (delimiter == Delimiter::Whitespace && i > after);
+            let separated = i == bytes.len() || ends_field(bytes[i]) || crossed_separator;
             if !separated {
                 return Err(ParseError::at(
                     line_number,
@@ -71,7 +75,7 @@ pub(crate) fn split<'a>(
             while i < bytes.len() && !ends_field(bytes[i]) {
                 i += 1;
             }
-            let text = line[start..i].trim_end_matches(|c: char| c.is_ascii() && blank(c as u8));
+            let text = line[start..i].trim_end_matches([' ', '\t']);
             Field {
                 text: Cow::Borrowed(text),
                 quoted: false,
@@ -79,9 +83,9 @@ pub(crate) fn split<'a>(
         };
         fields.push(field);
         match delimiter.byte() {
+            _ if runs => {}
             Some(d) if bytes.get(i) == Some(&d) => i += 1,
-            Some(_) => return Ok(()),
-            None => {}
+            _ => return Ok(()),
         }
     }
 }
@@ -130,8 +134,8 @@ mod tests {
             ["a", "b", "", ""]
         );
         assert_eq!(
-            texts("a b\t c\t", Delimiter::Tab).unwrap(),
-            ["a b", "c", ""]
+            texts("\ta b\t\t c\t \"d\" \t\"e\"", Delimiter::Tab).unwrap(),
+            ["a b", "c", "d", "e"]
         );
         assert_eq!(
             texts("  a \t b   c ", Delimiter::Whitespace).unwrap(),
@@ -178,6 +182,10 @@ mod tests {
         );
         assert_eq!(
             texts("a,\"b\" c,d", Delimiter::Comma).unwrap_err(),
+            ParseError::at(7, 2, "unexpected text after the closing quote")
+        );
+        assert_eq!(
+            texts("a\t\"b\" c", Delimiter::Tab).unwrap_err(),
             ParseError::at(7, 2, "unexpected text after the closing quote")
         );
         assert_eq!(

@@ -45,6 +45,11 @@ pub(crate) fn parse_number(text: &str, delimiter: Delimiter) -> Result<f64, Stri
             "expected a number, got \"{text}\" (thousands separators are not allowed)"
         ));
     }
+    if delimiter == Delimiter::Tab && text.contains(' ') {
+        return Err(format!(
+            "expected a number, got \"{text}\" (the fields are separated by tabs here)"
+        ));
+    }
     Err(format!("expected a number, got \"{text}\""))
 }
 
@@ -199,6 +204,13 @@ mod tests {
                 ))
             );
         }
+        assert_eq!(
+            parse_number("1.5  2.5", Delimiter::Tab),
+            Err(
+                "expected a number, got \"1.5  2.5\" (the fields are separated by tabs here)"
+                    .into()
+            )
+        );
         assert!(!has_thousands_separators("1234,567"));
         assert!(!has_thousands_separators("1,23"));
         assert!(!has_thousands_separators("1,234.5e3"));

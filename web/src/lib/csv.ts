@@ -1,6 +1,6 @@
 /**
  * The residual table as CSV: a header and one row per pair, in input
- * order, comma-separated, ids quoted when they need it (RFC 4180).
+ * order, comma-separated, ids quoted when they need it (RFC 4180 quoting).
  * Source quantities use lower-case axes (x, y, z), target quantities
  * upper-case (X, Y, Z), as in the input tables.
  */
@@ -64,7 +64,12 @@ export function residualsCsv(solution: Solution): string {
   return lines.join('\n') + '\n';
 }
 
-/** A CSV field, quoted when it holds a comma, quote, line break or edge space. */
-function quote(field: string): string {
-  return /[",\r\n]|^\s|\s$/.test(field) ? `"${field.replaceAll('"', '""')}"` : field;
+/**
+ * An id as a CSV field, quoted when it is empty or holds a delimiter, a
+ * quote, a comment sign or blanks at its ends (as the command line writes
+ * ids), so that rototrans reads it back unchanged.
+ */
+function quote(id: string): string {
+  const plain = id !== '' && id.trim() === id && !/[,;\t"#\n\r ]/.test(id);
+  return plain ? id : `"${id.replaceAll('"', '""')}"`;
 }

@@ -107,9 +107,13 @@ function splitIds(joined: string, count: number): string[] {
 function exclude(pairs: PointPairs, ids: Iterable<string>): void {
   const index = new Map<string, number>();
   pairs.ids.forEach((id, i) => index.set(id, i));
+  const unknown: string[] = [];
   for (const id of ids) {
     const i = index.get(id);
-    if (i === undefined) throw new ParseError(`exclude: no pair has id "${id}"`, 0, 0, null);
-    pairs.used[i] = 0;
+    if (i === undefined) unknown.push(`"${id}"`);
+    else pairs.used[i] = 0;
+  }
+  if (unknown.length > 0) {
+    throw new ParseError(`exclude: unknown ${unknown.length === 1 ? 'id' : 'ids'} ${unknown.join(', ')}`, 0, 0, null);
   }
 }

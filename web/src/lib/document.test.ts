@@ -1,0 +1,99 @@
+import { beforeAll, describe, expect, it } from 'vitest';
+import { init, parse, parsePoints, residualsCsv, RESIDUAL_COLUMNS, solve, toSolutionDocument } from './index.js';
+import type { PointPairs } from './index.js';
+import { at, badenWuerttemberg } from './test-data.js';
+
+let pairs: PointPairs;
+beforeAll(async () => {
+  await init();
+  pairs = parse(badenWuerttemberg(), { exclude: ['4'] });
+});
+
+const PAIR_KEYS = [
+  'id',
+  'misclosure',
+  'misclosure_norm',
+  'predicted',
+  'source_correction',
+  'source_correction_norm',
+  'target_correction',
+  'target_correction_norm',
+  'used',
+  'weight',
+];
+
+describe('toSolutionDocument', () => {
+  it('has the summary keys and pairs, sorted as the core writes them, no residuals', () => {
+    const solution = solve(pairs);
+    const doc = toSolutionDocument(solution);
+    const keys = Object.keys(doc);
+    expect(keys).toEqual([...keys].sort());
+    expect(keys).not.toContain('residuals');
+    const summaryKeys = Object.keys(solution).filter((key) => key !== 'residuals');
+    expect(keys).toEqual([...summaryKeys, 'pairs'].sort());
+    for (const key of ['schema', 'scale', 'quaternion', 'rotation', 'translation', 'k', 'inverse', 'warnings', 'sigma0']) {
+      expect(keys).toContain(key);
+    }
+    expect(doc.schema).toBe('rototrans.solution/1');
+    expect(doc.pairs.length).toBe(7);
+    doc.pairs.forEach((pair, i) => {
+      expect(Object.keys(pair)).toEqual(PAIR_KEYS);
+      expect(pair.id).toBe(pairs.ids[i]);
+      expect(pair.used).toBe(i !== 3);
+      expect(pair.weight).toBe(1);
+      expect(pair.misclosure).toEqual(at(solution.residuals.misclosure, i));
+      expect(pair.predicted).toEqual(at(solution.residuals.predicted, i));
+      expect(pair.source_correction).toEqual(at(solution.residuals.sourceCorrection, i));
+      expect(pair.target_correction).toEqual(at(solution.residuals.targetCorrection, i));
+      expect(pair.misclosure_norm).toBe(solution.residuals.misclosureNorm[i]);
+      expect(pair.target_correction_norm).toBeCloseTo(Math.hypot(...pair.target_correction), 15);
+    });
+    // JSON as the command line has it: k a number or "inf", round trip intact.
+    const text = JSON.stringify(doc);
+    expect(JSON.parse(text)).toEqual(JSON.parse(JSON.stringify({ ...doc })));
+    expect(JSON.parse(text).k).toBe(1);
+  });
+
+  it('writes k = Infinity as "inf"', () => {
+    const doc = toSolutionDocument(solve(pairs, { k: Infinity }));
+    expect(doc.k).toBe('inf');
+    expect(JSON.parse(JSON.stringify(doc)).k).toBe('inf');
+    // With the target exact its corrections are zero.
+    doc.pairs.forEach((pair) => expect(pair.target_correction_norm).toBe(0));
+  });
+});
+
+describe('residualsCsv', () => {
+  it('writes a header and one row per pair with full-precision numbers', () => {
+    const solution = solve(pairs);
+    const lines = residualsCsv(solution).split('\n');
+    expect(lines.pop()).toBe('');
+    expect(lines[0]).toBe(RESIDUAL_COLUMNS.join(','));
+    expect(lines.length).toBe(8);
+    lines.slice(1).forEach((line, i) => {
+      const cells = line.split(',');
+      expect(cells.length).toBe(RESIDUAL_COLUMNS.length);
+      expect(cells[0]).toBe(pairs.ids[i]);
+      expect(cells[1]).toBe(i === 3 ? '0' : '1');
+      expect(cells.slice(3, 6).map(Number)).toEqual(at(solution.residuals.predicted, i));
+      expect(cells.slice(6, 9).map(Number)).toEqual(at(solution.residuals.misclosure, i));
+      expect(Number(cells[9])).toBe(solution.residuals.misclosureNorm[i]);
+      expect(cells.slice(10, 13).map(Number)).toEqual(at(solution.residuals.sourceCorrection, i));
+      expect(cells.slice(14, 17).map(Number)).toEqual(at(solution.residuals.targetCorrection, i));
+    });
+  });
+
+  it('quotes ids so that rototrans reads them back', () => {
+    const tricky = parse('id;x;y;z;X;Y;Z\n"a,b";0;0;0;1;0;0\n"say ""hi""";1;0;0;2;0;0\n"c d";0;1;0;1;1;0\n');
+    const csv = residualsCsv(solve(tricky));
+    // The id and the predicted point (columns 1 and 4-6) of each row, read back by the core's parser.
+    const row = /^("(?:[^"]|"")*"|[^,]*),[^,]*,[^,]*,([^,]*),([^,]*),([^,]*),/;
+    const points = csv
+      .split('\n')
+      .slice(1, -1)
+      .map((line) => row.exec(line)?.slice(1).join(',') ?? 'unreadable row')
+      .join('\n');
+    const back = parsePoints(points);
+    expect(back.ids).toEqual(['a,b', 'say "hi"', 'c d']);
+  });
+});

@@ -32,3 +32,31 @@ export function uid(prefix: string): string {
   counter += 1;
   return `${prefix}-${counter}`;
 }
+
+const SVG = 'http://www.w3.org/2000/svg';
+
+/** A small "copy" icon (two overlapping sheets), drawn in currentColor; hidden from assistive tech. */
+export function copyIcon(): SVGSVGElement {
+  const svg = document.createElementNS(SVG, 'svg');
+  svg.setAttribute('viewBox', '0 0 16 16');
+  svg.setAttribute('width', '11');
+  svg.setAttribute('height', '11');
+  svg.setAttribute('aria-hidden', 'true');
+  svg.setAttribute('focusable', 'false');
+  for (const [x, y] of [
+    [5, 1],
+    [1, 5],
+  ]) {
+    const rect = document.createElementNS(SVG, 'rect');
+    rect.setAttribute('x', String(x));
+    rect.setAttribute('y', String(y));
+    rect.setAttribute('width', '10');
+    rect.setAttribute('height', '10');
+    rect.setAttribute('rx', '1.5');
+    rect.setAttribute('fill', x === 1 ? 'var(--rototrans-bg, #fff)' : 'none');
+    rect.setAttribute('stroke', 'currentColor');
+    rect.setAttribute('stroke-width', '1.6');
+    svg.append(rect);
+  }
+  return svg;
+}

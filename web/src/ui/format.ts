@@ -37,8 +37,8 @@ export function arcsec(value: number): string {
 }
 
 /** A unitless number of order one (quaternion, rotation matrix). */
-export function unit(value: number): string {
-  return Number.isFinite(value) ? value.toFixed(12) : String(value);
+export function unit(value: number, decimals = 12): string {
+  return Number.isFinite(value) ? value.toFixed(decimals) : String(value);
 }
 
 /** A value of any magnitude (eigenvalues, sums): 7 significant digits. */

@@ -134,7 +134,11 @@ export class PairsTable extends EventTarget {
       this.residuals = null;
       this.worst = new Map();
     } else {
-      this.residuals = { residuals: r, vNorm: norms(r.sourceCorrection), wNorm: norms(r.targetCorrection) };
+      this.residuals = {
+        residuals: r,
+        vNorm: r.sourceCorrectionNorm ?? norms(r.sourceCorrection),
+        wNorm: r.targetCorrectionNorm ?? norms(r.targetCorrection),
+      };
       this.worst = worstPairs(r, this.worstCount);
     }
     if (this.sort.key !== 'input' && this.sort.key !== 'id' && this.sort.key !== 'weight') {
@@ -271,7 +275,7 @@ export class PairsTable extends EventTarget {
     const tr = h('tr');
     const refs: RowRefs = { tr, cells: [], weight: null, used: null };
     for (const col of this.cols) {
-      const td = h('td', { class: col.kind === 'id' || col.kind === 'flag' ? 'rt-text' : col.kind === 'weight' || col.kind === 'used' ? '' : 'rt-num' });
+      const td = h('td', { class: cellClass(col) });
       if (col.kind === 'weight') {
         refs.weight = h('input', { attrs: { type: 'text', inputmode: 'decimal', spellcheck: 'false', autocomplete: 'off' } });
         td.append(refs.weight);
@@ -394,6 +398,12 @@ export class PairsTable extends EventTarget {
     this.select(index);
     this.dispatchEvent(new CustomEvent<{ index: number }>('select', { detail: { index } }));
   }
+}
+
+function cellClass(col: Column): string {
+  if (col.kind === 'id') return 'rt-text rt-id';
+  if (col.kind === 'flag') return 'rt-text';
+  return col.kind === 'weight' || col.kind === 'used' ? '' : 'rt-num';
 }
 
 function activeIn(td: HTMLElement): Element | null {

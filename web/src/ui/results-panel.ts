@@ -10,7 +10,7 @@
 
 import type { Solution } from '../lib/types';
 import { copyText } from './copy';
-import { h, uid } from './dom';
+import { copyIcon, h, uid } from './dom';
 import * as fmt from './format';
 
 /** The two EPSG conventions of the rotation angles. */
@@ -162,7 +162,7 @@ export class ResultsPanel extends EventTarget {
     );
     const matrix = h('table', { class: 'rt-matrix', attrs: { 'aria-label': 'rotation matrix B (row-major)' } });
     s.rotation.forEach((line, i) => {
-      matrix.append(h('tr', {}, ...line.map((b, j) => h('td', {}, this.value(`B${i + 1}${j + 1}`, b, fmt.unit(b))))));
+      matrix.append(h('tr', {}, ...line.map((b, j) => h('td', {}, this.value(`B${i + 1}${j + 1}`, b, fmt.unit(b, 10))))));
     });
     row('rotation matrix B', matrix);
 
@@ -197,13 +197,15 @@ export class ResultsPanel extends EventTarget {
     if (prefix !== undefined) wrap.append(h('span', { class: 'rt-unit', text: `${prefix} =` }));
     wrap.append(h('span', { class: 'rt-num', text, attrs: { 'data-name': name } }));
     if (unit !== undefined) wrap.append(h('span', { class: 'rt-unit', text: unit }));
-    const button = h('button', { class: 'rt-copy', text: '⧉', attrs: { type: 'button', 'aria-label': `Copy ${name}`, title: `Copy ${name}` } });
+    const button = h('button', { class: 'rt-copy', attrs: { type: 'button', 'aria-label': `Copy ${name}`, title: `Copy ${name}` } }, copyIcon());
     button.addEventListener('click', () => {
       void copyText(fmt.exact(value), this.element.getRootNode() as Node).then((ok) => {
-        button.textContent = ok ? '✓' : '✗';
+        button.replaceChildren(ok ? '✓' : '✗');
+        button.dataset['copied'] = String(ok);
         this.status.textContent = ok ? `Copied ${name}: ${fmt.exact(value)}` : `Could not copy ${name}`;
         setTimeout(() => {
-          button.textContent = '⧉';
+          button.replaceChildren(copyIcon());
+          delete button.dataset['copied'];
         }, 1200);
       });
     });

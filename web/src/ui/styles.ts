@@ -49,16 +49,18 @@ export const PANEL_CSS = `
 .rt-scale-row input[type="text"] { width: 8em; }
 
 /* ResultsPanel */
-.rt-results { position: relative; }
+.rt-results { position: relative; overflow-x: auto; }
 .rt-results table { border-collapse: collapse; width: 100%; }
 .rt-results th { text-align: left; font-weight: 500; padding: 0.1em 0.6em 0.1em 0; vertical-align: top; white-space: nowrap; }
 .rt-results td { padding: 0.1em 0.4em 0.1em 0; vertical-align: top; }
 .rt-results .rt-section th[colspan] { padding-top: 0.5em; font-weight: 600; }
 .rt-value { display: inline-flex; align-items: baseline; gap: 0.25em; margin-right: 0.8em; }
-.rt-copy { font-size: 0.8em !important; padding: 0 0.3em !important; line-height: 1.3; opacity: 0.75; }
+.rt-copy { font-size: 0.75em !important; padding: 0 0.25em !important; line-height: 1.2; opacity: 0.7; vertical-align: baseline; }
+.rt-copy svg { display: block; }
 .rt-copy:hover, .rt-copy:focus-visible { opacity: 1; }
 .rt-unit { color: var(--rototrans-muted, #57606a); white-space: nowrap; }
-.rt-matrix td { padding-right: 0.8em; }
+.rt-matrix td { padding-right: 0.5em; }
+.rt-matrix .rt-value { margin-right: 0; }
 .rt-stale-note { display: none; margin: 0 0 0.4em; padding: 0.3em 0.5em; border-left: 3px solid var(--rototrans-warn, #cf222e); background: var(--rototrans-note-bg, #fff8f8); }
 .rt-results.rt-stale .rt-stale-note { display: block; }
 .rt-results.rt-stale .rt-body { opacity: 0.45; filter: grayscale(0.6); }
@@ -68,10 +70,11 @@ export const PANEL_CSS = `
 .rt-convention-note { margin: 0.2em 0; font-size: 0.9em; }
 
 /* PairsTable */
-.rt-table-scroll { height: var(--rototrans-table-height, 18rem); overflow: auto; position: relative; border-top: 1px solid var(--rototrans-border, #d0d7de); }
+.rt-table-scroll { max-height: var(--rototrans-table-height, 18rem); overflow: auto; position: relative; border-top: 1px solid var(--rototrans-border, #d0d7de); }
 .rt-pairs table { border-collapse: separate; border-spacing: 0; width: max-content; min-width: 100%; }
 .rt-pairs th, .rt-pairs td { padding: 0 0.45em; height: var(--rt-row-height, 28px); white-space: nowrap; text-align: right; border-bottom: 1px solid var(--rototrans-row-border, #eaeef2); box-sizing: border-box; }
 .rt-pairs td.rt-text, .rt-pairs th.rt-text { text-align: left; }
+.rt-pairs td.rt-id { max-width: 14em; overflow: hidden; text-overflow: ellipsis; }
 .rt-pairs thead th { position: sticky; top: 0; background: var(--rototrans-head-bg, #f6f8fa); z-index: 1; font-weight: 600; }
 .rt-pairs thead button { border: 0 !important; background: none !important; padding: 0 !important; font-weight: 600; cursor: pointer; }
 .rt-pairs thead button::after { content: " ↕"; color: var(--rototrans-muted, #57606a); }

@@ -139,7 +139,9 @@ export class RototransSolverElement extends HTMLElement {
       this.#show();
       for (const problem of problems) this.#fail(problem);
     } else {
-      for (const problem of this.#readAttributes()) this.#fail(problem);
+      const problems = this.#readAttributes();
+      for (const problem of problems) this.#fail(problem);
+      if (problems.length > 0) return;
       if (this.#controls) this.#controls.value = this.#options;
       this.#scheduleSolve();
     }

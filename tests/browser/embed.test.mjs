@@ -1,0 +1,335 @@
+// User story: a page that is not the app embeds <rototrans-solver> with one
+// <script type="module">. The example page web/examples/embed.html and a copy
+// of the built widget (dist/widget/) are served from a temporary directory
+// laid out as an outside site would be; the page carries a strict CSP
+// (script-src 'self' 'wasm-unsafe-eval'; worker-src 'self').
+//
+// Checks: both elements solve, independently, to the native core's numbers;
+// `solved` and `error` fire (bubbling, composed; a parse error keeps line and
+// column); a hostile id stays text; defining twice is a no-op; removing an
+// element terminates its worker and disposes its plot.
+
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { cpSync, existsSync, mkdtempSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+import { DIST, ROOT, startApp } from './harness.mjs';
+
+/** The built widget (vite build -c vite.widget.config.ts). */
+export const WIDGET_DIST = path.join(DIST, 'widget');
+
+/** Copies the widget build and the example page into a fresh temp dir; returns { dir, remove() }. */
+export function embedSite() {
+  if (!existsSync(path.join(WIDGET_DIST, 'rototrans-solver.js'))) {
+    throw new Error(`${WIDGET_DIST}/rototrans-solver.js is missing: build it first (npx vite build -c vite.widget.config.ts)`);
+  }
+  const dir = mkdtempSync(path.join(tmpdir(), 'rototrans-embed-'));
+  cpSync(WIDGET_DIST, path.join(dir, 'widget'), { recursive: true });
+  mkdirSync(path.join(dir, 'examples'));
+  cpSync(path.join(ROOT, 'web', 'examples', 'embed.html'), path.join(dir, 'examples', 'embed.html'));
+  cpSync(
+    path.join(ROOT, 'web', 'public', 'examples', 'baden-wuerttemberg-7.csv'),
+    path.join(dir, 'examples', 'baden-wuerttemberg-7.csv'),
+  );
+  writeFileSync(
+    path.join(dir, 'index.html'),
+    '<!doctype html><meta charset="utf-8"><title>another site</title><link rel="icon" href="data:,"><p>Not the rototrans app.</p>\n',
+  );
+  return { dir, remove: () => rmSync(dir, { recursive: true, force: true }) };
+}
+
+/** Resolves when every listed element (by id) has a solution. */
+export async function waitSolved(page, ids, timeout = 30_000) {
+  await page.waitForFunction(
+    (list) => list.every((id) => document.getElementById(id)?.solution != null),
+    ids,
+    { timeout },
+  );
+}
+
+/**
+ * Runs `action` in the page and resolves with the detail summary of the next
+ * `type` event ('solved' or 'error') fired by element `id`.
+ */
+export async function nextEvent(page, id, type, action) {
+  await page.evaluate(
+    ([elementId, eventType]) => {
+      const w = /** @type {any} */ (window);
+      w.__next = new Promise((resolve) => {
+        document.getElementById(elementId)?.addEventListener(
+          eventType,
+          (event) => {
+            const d = event.detail;
+            resolve({
+              composed: event.composed,
+              bubbles: event.bubbles,
+              name: d?.name,
+              message: d?.message,
+              line: d?.line,
+              column: d?.column,
+              scale: d?.scale,
+              k: d?.k,
+            });
+          },
+          { once: true },
+        );
+      });
+    },
+    [id, type],
+  );
+  await action();
+  return page.evaluate(() => /** @type {any} */ (window).__next);
+}
+
+/** The native core's solution for a CSV text and CLI options. */
+function native(text, args) {
+  const dir = mkdtempSync(path.join(tmpdir(), 'rototrans-native-'));
+  try {
+    const file = path.join(dir, 'pairs.csv');
+    writeFileSync(file, text);
+    const out = execFileSync('cargo', ['run', '-q', '-p', 'rototrans', '--', 'solve', '--json', file, ...args], {
+      cwd: ROOT,
+      encoding: 'utf8',
+      stdio: ['ignore', 'pipe', 'pipe'],
+    });
+    return JSON.parse(out);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+/** The CSV inside the first element of embed.html, lines trimmed as the element does. */
+function inlineCsv() {
+  const html = readFileSync(path.join(ROOT, 'web', 'examples', 'embed.html'), 'utf8');
+  const match = /<rototrans-solver id="first"[^>]*>([\s\S]*?)<\/rototrans-solver>/.exec(html);
+  assert.ok(match, 'embed.html has the inline element');
+  return match[1].split('\n').map((line) => line.trim()).join('\n');
+}
+
+function close(actual, expected, relative, what) {
+  assert.ok(
+    Math.abs(actual - expected) <= relative * Math.max(Math.abs(expected), 1e-300),
+    `${what}: ${actual} vs ${expected} (relative tolerance ${relative})`,
+  );
+}
+
+const HOSTILE = '<img src=x onerror="window.__pwned=1">';
+
+let site;
+let app;
+let page;
+let errors;
+const workers = [];
+
+before(async () => {
+  site = embedSite();
+  app = await startApp({ root: site.dir, viewport: { width: 1280, height: 900 } });
+  page = await app.browser.newPage({ viewport: { width: 1280, height: 900 } });
+  errors = [];
+  page.on('pageerror', (error) => errors.push(`page error: ${error.message}`));
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(`console error: ${message.text()}`);
+  });
+  page.on('response', (response) => {
+    if (response.status() >= 400) errors.push(`HTTP ${response.status()}: ${response.url()}`);
+  });
+  page.on('worker', (worker) => {
+    const entry = { url: worker.url(), closed: false };
+    worker.on('close', () => (entry.closed = true));
+    workers.push(entry);
+  });
+  await page.goto(new URL('examples/embed.html', app.url).href);
+  await waitSolved(page, ['first', 'second']);
+});
+
+after(async () => {
+  await app?.close();
+  site?.remove();
+});
+
+test('both elements solve, each to the native core\'s numbers for its own data and k', async () => {
+  const got = await page.evaluate(() =>
+    ['first', 'second'].map((id) => {
+      const s = document.getElementById(id).solution;
+      return { scale: s.scale, k: s.k, tx: s.translation[0], sigma0: s.sigma0, count: s.residuals.count };
+    }),
+  );
+  const first = native(inlineCsv(), ['--k', '1']);
+  const second = native(readFileSync(path.join(ROOT, 'web', 'public', 'examples', 'baden-wuerttemberg-7.csv'), 'utf8'), ['--k', 'inf']);
+  close(got[0].scale, first.scale, 1e-12, 'first scale');
+  close(got[0].tx, first.translation[0], 1e-9, 'first tx');
+  close(got[0].sigma0, first.sigma0, 1e-6, 'first σ0');
+  assert.equal(got[0].k, 1);
+  assert.equal(got[0].count, 6);
+  close(got[1].scale, second.scale, 1e-12, 'second scale');
+  close(got[1].tx, second.translation[0], 1e-9, 'second tx');
+  assert.equal(got[1].k, 'inf');
+  assert.equal(got[1].count, 7);
+  assert.ok(Math.abs(got[0].scale - got[1].scale) > 1e-6, 'the two data sets have different scales');
+  // The page heard both `solved` events and ran the library directly.
+  const log = await page.locator('#log li').allTextContents();
+  assert.ok(log.some((l) => l.startsWith('solved first')) && log.some((l) => l.startsWith('solved second')), log.join('\n'));
+  const direct = await page.locator('#direct').textContent();
+  assert.match(direct ?? '', /7 pairs, scale 1\.\d{10}/);
+  const k0 = native(readFileSync(path.join(ROOT, 'web', 'public', 'examples', 'baden-wuerttemberg-7.csv'), 'utf8'), ['--k', '0']);
+  assert.ok(direct?.includes(k0.scale.toFixed(10)), `direct: ${direct} vs native k=0 scale ${k0.scale}`);
+  // Each element has its own worker, a same-origin file (not a blob).
+  assert.ok(workers.length >= 2, `workers: ${JSON.stringify(workers)}`);
+  for (const w of workers) assert.match(w.url, /^http:\/\/127\.0\.0\.1:\d+\/widget\/.+\.js$/);
+  await app.screenshot(page, 'embed-initial');
+  assert.deepEqual(errors, []);
+});
+
+test('changing k on one element re-solves it and leaves the other alone', async () => {
+  const before = await page.evaluate(() => {
+    const w = /** @type {any} */ (window);
+    w.__secondSolved = 0;
+    document.getElementById('second').addEventListener('solved', () => (w.__secondSolved += 1));
+    return document.getElementById('second').solution;
+  });
+  const event = await nextEvent(page, 'first', 'solved', () => page.evaluate(() => document.getElementById('first').setAttribute('k', '0')));
+  assert.equal(event.k, 0);
+  assert.equal(event.bubbles, true);
+  assert.equal(event.composed, true);
+  const expected = native(inlineCsv(), ['--k', '0']);
+  close(event.scale, expected.scale, 1e-12, 'first scale at k = 0');
+
+  // Through the controls, by keyboard: End on the k slider is k = ∞.
+  const slider = page.locator('#first').getByRole('slider', { name: 'k', exact: true });
+  const viaKeys = await nextEvent(page, 'first', 'solved', async () => {
+    await slider.focus();
+    await page.keyboard.press('End');
+  });
+  assert.equal(viaKeys.k, 'inf');
+  assert.equal(await page.getAttribute('#first', 'k'), 'inf', 'the control reflects k into the attribute');
+  const typed = await nextEvent(page, 'first', 'solved', async () => {
+    await page.locator('#first').getByRole('textbox', { name: 'k value' }).fill('0.25');
+  });
+  assert.equal(typed.k, 0.25);
+
+  const after = await page.evaluate(() => ({
+    scale: document.getElementById('second').solution.scale,
+    k: document.getElementById('second').solution.k,
+    solvedAgain: /** @type {any} */ (window).__secondSolved,
+  }));
+  assert.equal(after.scale, before.scale);
+  assert.equal(after.k, 'inf');
+  assert.equal(after.solvedAgain, 0, 'the second element did not solve again');
+  assert.deepEqual(errors, []);
+});
+
+test('bad data fires `error` with line and column; the last good solution stays, marked stale', async () => {
+  const good = await page.evaluate(() => document.getElementById('first').solution.scale);
+  const event = await nextEvent(page, 'first', 'error', () =>
+    page.evaluate(() => {
+      document.getElementById('first').textContent =
+        'id,x,y,z,X,Y,Z\nA,1,2,three,4,5,6\nB,0,1,0,1,1,1\nC,0,0,1,1,0,2\n';
+    }),
+  );
+  assert.equal(event.name, 'ParseError');
+  assert.equal(event.line, 2);
+  assert.equal(event.column, 4);
+  assert.equal(event.bubbles, true);
+  assert.equal(event.composed, true);
+  const state = await page.evaluate(() => {
+    const el = document.getElementById('first');
+    const results = el.shadowRoot.querySelector('[part="results"]');
+    return {
+      scale: el.solution.scale,
+      stale: results.classList.contains('rt-stale'),
+      note: results.querySelector('.rt-stale-note').textContent,
+      status: el.shadowRoot.querySelector('[part="status"]').textContent,
+    };
+  });
+  assert.equal(state.scale, good, 'the last good solution is kept');
+  assert.ok(state.stale, 'results are marked stale');
+  assert.match(state.note, /last good solution/);
+  assert.match(state.status, /line 2/);
+  const log = await page.locator('#log li').allTextContents();
+  assert.ok(log.some((l) => l.startsWith('error first: ParseError') && l.includes('error.line = 2')), log.join('\n'));
+  await app.screenshot(page, 'embed-error');
+  // A bad attribute is an error too, not a crash.
+  const attr = await nextEvent(page, 'second', 'error', () => page.evaluate(() => document.getElementById('second').setAttribute('scale', 'sometimes')));
+  assert.match(attr.message, /scale="sometimes"/);
+  await page.evaluate(() => document.getElementById('second').setAttribute('scale', 'estimated'));
+  assert.deepEqual(errors, []);
+});
+
+test('a hostile id is shown as text and never runs', async () => {
+  const shown = await page.evaluate(async (hostile) => {
+    const el = document.createElement('rototrans-solver');
+    el.id = 'third';
+    el.textContent = [
+      'id,x,y,z,X,Y,Z',
+      `"${hostile.replaceAll('"', '""')}",0,0,0,10,20,30`,
+      'P2,100,0,0,110.001,20,30',
+      'P3,0,100,0,10,120.002,30',
+      'P4,0,0,100,10,20,129.998',
+    ].join('\n');
+    const solved = new Promise((resolve) => el.addEventListener('solved', resolve, { once: true }));
+    document.body.append(el);
+    await solved;
+    await new Promise((r) => setTimeout(r, 300));
+    const root = el.shadowRoot;
+    const cells = [...root.querySelectorAll('tbody td.rt-text')].map((td) => td.textContent);
+    return {
+      pwned: /** @type {any} */ (window).__pwned,
+      images: root.querySelectorAll('img').length + document.querySelectorAll('img').length,
+      idCell: cells.find((t) => t?.includes('onerror')),
+      id: el.pairs.ids[0],
+    };
+  }, HOSTILE);
+  assert.equal(shown.id, HOSTILE);
+  assert.equal(shown.idCell, HOSTILE, 'the id is shown literally');
+  assert.equal(shown.images, 0, 'no <img> was created');
+  assert.equal(shown.pwned, undefined, 'no handler ran');
+  await page.locator('#third').scrollIntoViewIfNeeded();
+  await app.screenshot(page, 'embed-hostile');
+  assert.deepEqual(errors, []);
+});
+
+test('loading the module a second time does not redefine or crash', async () => {
+  const result = await page.evaluate(async () => {
+    const before = customElements.get('rototrans-solver');
+    const again = await import('../widget/rototrans-solver.js?second-copy');
+    return {
+      same: customElements.get('rototrans-solver') === before,
+      definedNow: again.defineRototransSolver(),
+      hasApi: typeof again.solve === 'function' && typeof again.parse === 'function',
+    };
+  });
+  assert.deepEqual(result, { same: true, definedNow: false, hasApi: true });
+  assert.deepEqual(errors, []);
+});
+
+test('removing an element terminates its worker and disposes its plot; the other keeps working', async () => {
+  const openBefore = workers.filter((w) => !w.closed).length;
+  const removed = await page.evaluate(async () => {
+    const el = document.getElementById('first');
+    const root = el.shadowRoot;
+    const canvas = root.querySelector('canvas');
+    const gl = canvas ? canvas.getContext('webgl2') ?? canvas.getContext('webgl') : null;
+    el.remove();
+    return {
+      children: root.childElementCount,
+      canvasAttached: canvas ? canvas.isConnected : false,
+      hadCanvas: canvas !== null,
+      contextLost: gl ? gl.isContextLost() : null,
+    };
+  });
+  assert.equal(removed.children, 0, 'the shadow root is emptied');
+  assert.ok(removed.hadCanvas, 'the plot had a WebGL canvas');
+  assert.equal(removed.canvasAttached, false);
+  assert.equal(removed.contextLost, true, 'the WebGL context was released');
+  const deadline = Date.now() + 5000;
+  while (workers.filter((w) => !w.closed).length >= openBefore && Date.now() < deadline) {
+    await new Promise((r) => setTimeout(r, 50));
+  }
+  assert.equal(workers.filter((w) => !w.closed).length, openBefore - 1, 'exactly one worker ended');
+  const event = await nextEvent(page, 'second', 'solved', () => page.evaluate(() => document.getElementById('second').setAttribute('k', '1')));
+  assert.equal(event.k, 1);
+  await app.screenshot(page, 'embed-after-remove');
+  assert.deepEqual(errors, []);
+});

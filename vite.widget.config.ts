@@ -1,0 +1,45 @@
+// Vite: the embeddable build of <rototrans-solver>. Entry web/src/widget/
+// index.ts → dist/widget/rototrans-solver.js, with its chunks (the plot,
+// three.js), the solver worker as its own same-origin module file and the
+// .wasm as a separate file; every URL between them is relative
+// (import.meta.url), so dist/widget/ works copied to any directory.
+//
+//     vite build -c vite.widget.config.ts      (after `vite build`: that one empties dist/)
+import { fileURLToPath } from 'node:url';
+import { defineConfig } from 'vite';
+
+const web = fileURLToPath(new URL('./web', import.meta.url));
+const entry = fileURLToPath(new URL('./web/src/widget/index.ts', import.meta.url));
+const outDir = fileURLToPath(new URL('./dist/widget', import.meta.url));
+
+const output = {
+  entryFileNames: 'rototrans-solver.js',
+  chunkFileNames: 'chunks/[name]-[hash].js',
+  assetFileNames: 'assets/[name]-[hash][extname]',
+};
+
+export default defineConfig({
+  root: web,
+  base: './',
+  publicDir: false,
+  build: {
+    outDir,
+    emptyOutDir: true,
+    target: 'es2022',
+    modulePreload: false,
+    // The plot chunk holds three.js (~550 kB raw, ~140 kB gzip): expected.
+    chunkSizeWarningLimit: 700,
+    copyPublicDir: false,
+    rolldownOptions: {
+      input: { 'rototrans-solver': entry },
+      preserveEntrySignatures: 'strict',
+      output,
+    },
+  },
+  worker: {
+    format: 'es',
+    rolldownOptions: {
+      output: { entryFileNames: 'rototrans-solver.worker-[hash].js', chunkFileNames: 'chunks/[name]-[hash].js', assetFileNames: output.assetFileNames },
+    },
+  },
+});

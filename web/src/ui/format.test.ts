@@ -1,0 +1,72 @@
+import { describe, expect, it } from 'vitest';
+import { arcsec, exact, k, length, parseK, parsePositive, ppm, scale } from './format';
+import { K_LAST_POSITION, kAt, positionOf } from './k-scale';
+
+describe('parseK', () => {
+  it('reads numbers, inf, infinity and ∞', () => {
+    expect(parseK('1')).toBe(1);
+    expect(parseK(' 0.01 ')).toBe(0.01);
+    expect(parseK('1e-6')).toBe(1e-6);
+    expect(parseK('0')).toBe(0);
+    expect(parseK('inf')).toBe(Infinity);
+    expect(parseK('Infinity')).toBe(Infinity);
+    expect(parseK('∞')).toBe(Infinity);
+    expect(parseK('+inf')).toBe(Infinity);
+  });
+  it('refuses negatives, garbage and empty text', () => {
+    for (const bad of ['-1', '', 'abc', '1,5', 'NaN', '0x10', '1 2']) expect(parseK(bad), bad).toBeNull();
+  });
+});
+
+describe('parsePositive', () => {
+  it('accepts positive finite numbers only', () => {
+    expect(parsePositive('2.5')).toBe(2.5);
+    expect(parsePositive('1e3')).toBe(1000);
+    for (const bad of ['0', '-1', 'inf', '', 'x', '1e999']) expect(parsePositive(bad), bad).toBeNull();
+  });
+});
+
+describe('the k slider', () => {
+  it('has 0 and ∞ at its ends', () => {
+    expect(kAt(0)).toBe(0);
+    expect(kAt(K_LAST_POSITION)).toBe(Infinity);
+    expect(positionOf(0)).toBe(0);
+    expect(positionOf(Infinity)).toBe(K_LAST_POSITION);
+  });
+  it('spans 1e-4 … 1e4 logarithmically, with k = 1 in the middle', () => {
+    expect(kAt(1)).toBeCloseTo(1e-4, 12);
+    expect(kAt(K_LAST_POSITION - 1)).toBeCloseTo(1e4, 6);
+    expect(kAt(positionOf(1))).toBe(1);
+    expect(positionOf(1)).toBe(K_LAST_POSITION / 2);
+  });
+  it('round-trips every position, and clamps out-of-range k to the log ends', () => {
+    for (let p = 0; p <= K_LAST_POSITION; p += 1) expect(positionOf(kAt(p))).toBe(p);
+    expect(positionOf(1e-9)).toBe(1);
+    expect(positionOf(1e9)).toBe(K_LAST_POSITION - 1);
+  });
+});
+
+describe('display formats', () => {
+  it('writes k as people do', () => {
+    expect(k(Infinity)).toBe('∞');
+    expect(k(0)).toBe('0');
+    expect(k(0.25)).toBe('0.25');
+    expect(k(1e-6)).toBe('1.00e-6');
+  });
+  it('rounds lengths to 0.1 mm but keeps tiny values visible', () => {
+    expect(length(0.12345678)).toBe('0.1235');
+    expect(length(3e-7)).toBe('3.00e-7');
+    expect(length(0)).toBe('0.0000');
+  });
+  it('signs ppm and shows scales near 1 to 12 decimals', () => {
+    expect(ppm(5.58)).toBe('+5.5800');
+    expect(ppm(-1)).toBe('-1.0000');
+    expect(scale(1.0000055825)).toBe('1.000005582500');
+    expect(scale(2.5)).toBe('2.50000000000');
+    expect(arcsec(-0.98765)).toBe('-0.9877');
+  });
+  it('copies exact values', () => {
+    expect(Number(exact(0.1 + 0.2))).toBe(0.1 + 0.2);
+    expect(exact(Infinity)).toBe('inf');
+  });
+});

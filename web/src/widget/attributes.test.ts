@@ -1,0 +1,43 @@
+import { describe, expect, it } from 'vitest';
+import { formatKAttribute, formatScaleAttribute, inlineText, parseKAttribute, parseModeAttribute, parseScaleAttribute } from './attributes';
+
+describe('element attributes', () => {
+  it('parses k, naming the attribute when it is bad', () => {
+    expect(parseKAttribute('inf')).toEqual({ ok: true, value: Infinity });
+    expect(parseKAttribute('0.5')).toEqual({ ok: true, value: 0.5 });
+    const bad = parseKAttribute('-2');
+    expect(bad.ok).toBe(false);
+    expect(bad.ok ? '' : bad.message).toMatch(/attribute k="-2"/);
+  });
+
+  it('parses the scale rule with an optional fixed value', () => {
+    expect(parseScaleAttribute('horn')).toEqual({ ok: true, value: { scale: 'horn' } });
+    expect(parseScaleAttribute('Fixed')).toEqual({ ok: true, value: { scale: 'fixed' } });
+    expect(parseScaleAttribute('fixed=1.00001')).toEqual({ ok: true, value: { scale: 'fixed', fixedScale: 1.00001 } });
+    expect(parseScaleAttribute('fixed = 2')).toEqual({ ok: true, value: { scale: 'fixed', fixedScale: 2 } });
+    const zero = parseScaleAttribute('fixed=0');
+    expect(zero.ok ? '' : zero.message).toMatch(/positive/);
+    const other = parseScaleAttribute('sometimes');
+    expect(other.ok ? '' : other.message).toMatch(/estimated, horn, fixed/);
+  });
+
+  it('parses the mode, full by default', () => {
+    expect(parseModeAttribute(null)).toEqual({ ok: true, value: 'full' });
+    expect(parseModeAttribute('plot-only')).toEqual({ ok: true, value: 'plot-only' });
+    expect(parseModeAttribute('tiny').ok).toBe(false);
+  });
+
+  it('writes back what it reads', () => {
+    for (const k of [0, 0.001, 1, 250, Infinity]) expect(parseKAttribute(formatKAttribute(k))).toEqual({ ok: true, value: k });
+    const fixed = formatScaleAttribute({ k: 1, scale: 'fixed', fixedScale: 1.5 });
+    expect(fixed).toBe('fixed=1.5');
+    expect(parseScaleAttribute(fixed)).toEqual({ ok: true, value: { scale: 'fixed', fixedScale: 1.5 } });
+    expect(formatScaleAttribute({ k: 1, scale: 'horn', fixedScale: 1.5 })).toBe('horn');
+  });
+
+  it('removes HTML indentation from inline data and keeps the line count', () => {
+    const text = '\n      id,x\n\t  a,1\r\n  ';
+    expect(inlineText(text)).toBe('\nid,x\na,1\n');
+    expect(inlineText(text).split('\n').length).toBe(text.replace(/\r\n/g, '\n').split('\n').length);
+  });
+});

@@ -69,9 +69,6 @@ fn agree(what: &str, pairs: &[PointPair], k: f64, solution: &Solution, fit: &Fit
     let translation = (t.translation - fit.translation).norm() / size;
     let omega = ((solution.omega - fit.omega) / fit.omega).abs();
     let slack = omega_slack(pairs, k, fit);
-    eprintln!(
-        fit.iterations
-    );
     assert!(
         scale < PARAMETER_TOLERANCE
             && rotation < PARAMETER_TOLERANCE

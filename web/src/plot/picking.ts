@@ -19,12 +19,13 @@ export interface PickQuery {
 }
 
 /**
- * Index of the pair (0..count−1) whose visible marker is nearest, or −1.
- * `positions` holds 2·count markers: transformed source, then target.
+ * Index of the pair whose visible marker is nearest, or −1. `positions`
+ * holds two markers per slot (transformed source, then target) and
+ * `order[slot]` is the pair in each slot.
  */
 export function pickNearest(
   positions: Float32Array,
-  count: number,
+  order: Uint32Array,
   viewProjection: Matrix4,
   query: PickQuery,
   showPredicted: boolean,
@@ -35,9 +36,10 @@ export function pickNearest(
   let best = -1;
   let bestD2 = query.radiusPx * query.radiusPx;
   let bestDepth = Infinity;
-  const first = showPredicted ? 0 : count;
-  const last = showTarget ? 2 * count : count;
-  for (let v = first; v < last; v++) {
+  const first = showPredicted ? 0 : 1;
+  const step = showPredicted && showTarget ? 1 : 2;
+  const last = showPredicted || showTarget ? 2 * order.length : 0;
+  for (let v = first; v < last; v += step) {
     const px = positions[3 * v]!;
     const py = positions[3 * v + 1]!;
     const pz = positions[3 * v + 2]!;
@@ -55,5 +57,5 @@ export function pickNearest(
       bestDepth = nz;
     }
   }
-  return best < 0 ? -1 : best % count;
+  return best < 0 ? -1 : order[best >> 1]!;
 }

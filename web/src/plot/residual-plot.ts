@@ -32,6 +32,7 @@ import { autoExaggeration, buildSceneBuffers, fillVectorPositions, type SceneBuf
 import { Tooltip } from './tooltip';
 import type { PlotData, PlotPick, PlotShow, ResidualPlotEventMap } from './types';
 import { validatePlotData } from './validate';
+import { probeWebGL } from './webgl-probe';
 
 /** Background of the canvas (sRGB). */
 const BACKGROUND = 0x15171c;
@@ -40,6 +41,12 @@ const PICK_RADIUS_PX = 10;
 /** Keyboard focus ring, drawn only when focus did not come from a pointer. */
 const FOCUS_OUTLINE = '2px solid #8fc3ff';
 const SHOWS: readonly PlotShow[] = ['both', 'predicted', 'target'];
+/** Default interactiveLimit with a GPU: every set of up to this size is drawn whole. */
+const INTERACTIVE_LIMIT_GPU = 250_000;
+/** Default interactiveLimit for a software rasteriser (~2 µs per marker there). */
+const INTERACTIVE_LIMIT_SOFTWARE = 10_000;
+/** The view counts as resting this long after the last orbit, pan or zoom, ms. */
+const REST_MS = 200;
 
 export interface ResidualPlot {
   addEventListener<K extends keyof ResidualPlotEventMap>(
@@ -90,6 +97,9 @@ export class ResidualPlot extends EventTarget {
   #auto = true;
   #show: PlotShow = 'both';
   #pointSize = 7;
+  #interactiveLimit = INTERACTIVE_LIMIT_GPU;
+  #moving = false;
+  #restTimer: ReturnType<typeof setTimeout> | undefined;
   #width = 0;
   #height = 0;
   #frame = 0;
@@ -104,8 +114,10 @@ export class ResidualPlot extends EventTarget {
     this.#container = container;
     this.#savedPosition = container.style.position;
     if (getComputedStyle(container).position === 'static') container.style.position = 'relative';
+    const probe = probeWebGL();
     try {
-      this.#renderer = new WebGLRenderer({ antialias: true });
+      this.#renderer = probe.webgl2 ? new WebGLRenderer({ antialias: !probe.software }) : null;
+      if (probe.software) this.#interactiveLimit = INTERACTIVE_LIMIT_SOFTWARE;
     } catch {
       this.#renderer = null;
     }
@@ -216,6 +228,23 @@ export class ResidualPlot extends EventTarget {
     this.#changed();
   }
 
+  /**
+   * While the view moves, at most this many pairs are drawn (a fixed random
+   * sample), so that large sets stay responsive on slow GPUs; all are drawn
+   * once the view rests. Default 250 000 with a GPU, 10 000 with a
+   * software rasteriser; Infinity always draws all.
+   */
+  get interactiveLimit(): number {
+    return this.#interactiveLimit;
+  }
+
+  set interactiveLimit(value: number) {
+    if (!(value >= 1)) {
+      throw new RangeError(`ResidualPlot.interactiveLimit must be a number ≥ 1, got ${String(value)}`);
+    }
+    this.#interactiveLimit = value;
+  }
+
   /** The WebGL renderer, or null without WebGL or after dispose (for diagnostics). */
   get renderer(): WebGLRenderer | null {
     return this.#renderer;
@@ -276,7 +305,7 @@ export class ResidualPlot extends EventTarget {
     if (!b || !data || !this.#canvas || !Number.isInteger(index) || index < 0 || index >= data.count) return null;
     if (this.#width === 0 || this.#height === 0) return null;
     this.#view.apply(this.#camera, this.#aspect());
-    const v = (which === 'target' ? data.count : 0) + index;
+    const v = 2 * b.slotOf[index]! + (which === 'target' ? 1 : 0);
     const p = new Vector3(b.markerPositions[3 * v], b.markerPositions[3 * v + 1], b.markerPositions[3 * v + 2]);
     p.project(this.#camera);
     return [
@@ -306,6 +335,11 @@ export class ResidualPlot extends EventTarget {
       u['uShowPredicted']!.value = this.#show === 'target' ? 0 : 1;
       u['uShowTarget']!.value = this.#show === 'predicted' ? 0 : 1;
     }
+    const count = this.#data?.count ?? 0;
+    const sampled = this.#moving && count > this.#interactiveLimit;
+    const vertices = sampled ? 2 * Math.floor(this.#interactiveLimit) : Infinity;
+    this.#markers?.geometry.setDrawRange(0, vertices);
+    this.#vectors?.geometry.setDrawRange(0, vertices);
     renderer.render(this.#scene, this.#camera);
     this.#legend?.update({
       exaggeration: this.#exaggeration,
@@ -323,6 +357,7 @@ export class ResidualPlot extends EventTarget {
     this.#disposed = true;
     cancelAnimationFrame(this.#frame);
     cancelAnimationFrame(this.#hoverFrame);
+    clearTimeout(this.#restTimer);
     this.#controls?.dispose();
     this.#abort.abort();
     this.#resizeObserver?.disconnect();
@@ -429,13 +464,25 @@ export class ResidualPlot extends EventTarget {
     return Math.max(1, this.#height);
   }
 
+  /** Marks the view as moving until REST_MS pass without another move. */
+  #moved(): void {
+    this.#moving = true;
+    clearTimeout(this.#restTimer);
+    this.#restTimer = setTimeout(() => {
+      this.#moving = false;
+      this.#requestRender();
+    }, REST_MS);
+  }
+
   #orbitBy(dAzimuth: number, dElevation: number): void {
+    this.#moved();
     this.#view.orbit(dAzimuth, dElevation);
     this.#setHover(-1, 0, 0);
     this.#changed();
   }
 
   #pan(dx: number, dy: number): void {
+    this.#moved();
     const mpp = (2 * this.#view.halfHeight) / this.#heightPx();
     this.#view.apply(this.#camera, this.#aspect());
     this.#view.pan(-dx * mpp, dy * mpp, this.#camera);
@@ -444,6 +491,7 @@ export class ResidualPlot extends EventTarget {
   }
 
   #zoomAt(factor: number, x: number, y: number): void {
+    this.#moved();
     const before = (2 * this.#view.halfHeight) / this.#heightPx();
     this.#view.zoom(factor);
     const after = (2 * this.#view.halfHeight) / this.#heightPx();
@@ -480,7 +528,7 @@ export class ResidualPlot extends EventTarget {
     if (!b || !data || data.count === 0 || this.#width === 0) return -1;
     this.#view.apply(this.#camera, this.#aspect());
     const viewProjection = new Matrix4().multiplyMatrices(this.#camera.projectionMatrix, this.#camera.matrixWorldInverse);
-    return pickNearest(b.markerPositions, data.count, viewProjection,
+    return pickNearest(b.markerPositions, b.order, viewProjection,
       { x, y, width: this.#width, height: this.#height, radiusPx: PICK_RADIUS_PX },
       this.#show !== 'target', this.#show !== 'predicted');
   }

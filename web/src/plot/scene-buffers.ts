@@ -6,10 +6,12 @@
  * The centroid of the target points is subtracted in float64 first, and
  * only the small reduced numbers are rounded to float32.
  *
- * Layout: markers are 2·count vertices, the transformed source points
- * (index i) then the target points on the vector tips (index count + i),
- * see `fillVectorPositions`; vectors are 2·count
- * vertices, start and end of pair i at 2i and 2i + 1.
+ * Layout: pairs are stored in a shuffled order of slots (`order[slot]` is
+ * the pair, `slotOf[pair]` its slot), so that the first m slots are a fair
+ * sample of the data and a moving view can draw just those. Slot j owns
+ * marker vertices 2j (transformed source point) and 2j + 1 (target point,
+ * on the vector tip, see `fillVectorPositions`) and vector vertices 2j
+ * (start) and 2j + 1 (end).
  */
 
 import { colorAt, EXCLUDED_RGB } from './colormap';
@@ -31,6 +33,10 @@ export interface SceneBuffers {
   extent: number;
   /** Centre of the bounding box, reduced (metres). */
   center: [number, number, number];
+  /** The pair drawn in each slot (a fixed shuffle of 0..count−1). */
+  order: Uint32Array;
+  /** The slot of each pair: order[slotOf[i]] = i. */
+  slotOf: Uint32Array;
   /** |e| per pair. */
   norms: Float64Array;
   /** Largest |e| over used pairs (over all pairs when none is used). */
@@ -63,6 +69,7 @@ export function buildSceneBuffers(data: PlotData, exaggeration: number): SceneBu
   }
   const maxNorm = maxUsed > 0 ? maxUsed : maxAll;
 
+  const { order, slotOf } = shuffledSlots(n);
   const markerPositions = new Float32Array(6 * n);
   const markerColors = new Float32Array(6 * n);
   const markerFlags = new Float32Array(2 * n);
@@ -71,27 +78,27 @@ export function buildSceneBuffers(data: PlotData, exaggeration: number): SceneBu
   const lo = [Infinity, Infinity, Infinity];
   const hi = [-Infinity, -Infinity, -Infinity];
   const rgb = [0, 0, 0];
-  for (let i = 0; i < n; i++) {
+  for (let j = 0; j < n; j++) {
+    const i = order[j]!;
     const used = data.used[i] === 1;
     if (used) colorAt(maxNorm > 0 ? norms[i]! / maxNorm : 0, rgb);
     else rgb.splice(0, 3, ...EXCLUDED_RGB);
     for (let c = 0; c < 3; c++) {
       const p = data.predicted[3 * i + c]! - centroid[c]!;
       const t = data.target[3 * i + c]! - centroid[c]!;
-      markerPositions[3 * i + c] = p;
-      markerPositions[3 * (n + i) + c] = t;
       lo[c] = Math.min(lo[c]!, p, t);
       hi[c] = Math.max(hi[c]!, p, t);
-      markerColors[3 * i + c] = rgb[c]!;
-      markerColors[3 * (n + i) + c] = rgb[c]!;
-      vectorColors[6 * i + c] = rgb[c]!;
-      vectorColors[6 * i + 3 + c] = rgb[c]!;
+      // Both markers and both vector ends of a slot share the colour.
+      for (let k = 0; k < 2; k++) {
+        markerColors[6 * j + 3 * k + c] = rgb[c]!;
+        vectorColors[6 * j + 3 * k + c] = rgb[c]!;
+      }
     }
     const excluded = used ? 0 : MARKER_EXCLUDED;
-    markerFlags[i] = excluded;
-    markerFlags[n + i] = MARKER_TARGET + excluded;
-    vectorAlong[2 * i] = used ? -1 : 0;
-    vectorAlong[2 * i + 1] = used ? -1 : 1;
+    markerFlags[2 * j] = excluded;
+    markerFlags[2 * j + 1] = MARKER_TARGET + excluded;
+    vectorAlong[2 * j] = used ? -1 : 0;
+    vectorAlong[2 * j + 1] = used ? -1 : 1;
   }
   const sides = [0, 1, 2].map((c) => (n > 0 ? hi[c]! - lo[c]! : 0));
   const side = Math.max(...sides);
@@ -104,6 +111,8 @@ export function buildSceneBuffers(data: PlotData, exaggeration: number): SceneBu
     up: upOf(centroid),
     extent,
     center,
+    order,
+    slotOf,
     norms,
     maxNorm,
     markerPositions,
@@ -128,15 +137,16 @@ export function fillVectorPositions(
   buffers: SceneBuffers,
   exaggeration: number,
 ): void {
-  const { centroid, vectorPositions, markerPositions } = buffers;
-  const n = data.count;
-  for (let i = 0; i < n; i++) {
+  const { centroid, vectorPositions, markerPositions, order } = buffers;
+  for (let j = 0; j < data.count; j++) {
+    const i = order[j]!;
     for (let c = 0; c < 3; c++) {
       const start = data.predicted[3 * i + c]! - centroid[c]!;
       const tip = start + exaggeration * data.misclosure[3 * i + c]!;
-      vectorPositions[6 * i + c] = start;
-      vectorPositions[6 * i + 3 + c] = tip;
-      markerPositions[3 * (n + i) + c] = tip;
+      vectorPositions[6 * j + c] = start;
+      vectorPositions[6 * j + 3 + c] = tip;
+      markerPositions[6 * j + c] = start;
+      markerPositions[6 * j + 3 + c] = tip;
     }
   }
 }
@@ -167,4 +177,26 @@ function upOf(centroid: [number, number, number]): [number, number, number] {
   const r = Math.hypot(...centroid);
   if (r < GEOCENTRIC_RADIUS) return [0, 0, 1];
   return centroid.map((v) => v / r) as [number, number, number];
+}
+
+/**
+ * A Fisher–Yates shuffle of 0..n−1 from a fixed-seed xorshift generator:
+ * the same data always gets the same order.
+ */
+function shuffledSlots(n: number): { order: Uint32Array; slotOf: Uint32Array } {
+  const order = new Uint32Array(n);
+  for (let i = 0; i < n; i++) order[i] = i;
+  let state = 0x9e3779b9;
+  for (let i = n - 1; i > 0; i--) {
+    state ^= state << 13;
+    state ^= state >>> 17;
+    state ^= state << 5;
+    const j = (state >>> 0) % (i + 1);
+    const swap = order[i]!;
+    order[i] = order[j]!;
+    order[j] = swap;
+  }
+  const slotOf = new Uint32Array(n);
+  for (let j = 0; j < n; j++) slotOf[order[j]!] = j;
+  return { order, slotOf };
 }

@@ -1,0 +1,32 @@
+/**
+ * What WebGL this browser offers, asked once before the renderer is made.
+ *
+ * three.js needs WebGL 2. A software rasteriser (SwiftShader, llvmpipe —
+ * headless browsers, machines without a GPU driver) triples its frame time
+ * with multisampling, so it gets none.
+ */
+
+/** The answer of `probeWebGL`. */
+export interface WebGLProbe {
+  /** A WebGL 2 context could be created. */
+  webgl2: boolean;
+  /** The renderer string names a software rasteriser. */
+  software: boolean;
+}
+
+const SOFTWARE = /swiftshader|llvmpipe|softpipe|software|basic render/i;
+
+/** Creates a throwaway WebGL 2 context, reads its renderer name, and releases it. */
+export function probeWebGL(): WebGLProbe {
+  let gl: WebGL2RenderingContext | null = null;
+  try {
+    gl = document.createElement('canvas').getContext('webgl2');
+  } catch {
+    gl = null;
+  }
+  if (!gl) return { webgl2: false, software: false };
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return { webgl2: true, software: SOFTWARE.test(name) };
+}

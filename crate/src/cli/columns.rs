@@ -42,26 +42,33 @@ impl Columns {
                 .fold(header, usize::max)
         };
         let widths: Vec<usize> = (0..self.headers.len()).map(width).collect();
-        let line = |cells: &mut dyn Iterator<Item = &str>| {
-            let mut text = String::from(indent);
+        let line_width = indent.len() + widths.iter().map(|w| w + 2).sum::<usize>();
+        let mut out = String::with_capacity(line_width * (self.rows.len() + 1));
+        let mut line = |cells: &mut dyn Iterator<Item = &str>| {
+            out.push_str(indent);
             for (column, (_, align)) in self.headers.iter().enumerate() {
                 let cell = cells.next().unwrap_or("");
-                let w = widths[column];
+                let pad = widths[column].saturating_sub(cell.chars().count());
                 if column > 0 {
-                    text.push_str("  ");
+                    out.push_str("  ");
                 }
                 match align {
-                    Align::Left => text.push_str(&format!("{cell:<w$}")),
-                    Align::Right => text.push_str(&format!("{cell:>w$}")),
+                    Align::Left => {
+                        out.push_str(cell);
+                        out.extend(std::iter::repeat_n(' ', pad));
+                    }
+                    Align::Right => {
+                        out.extend(std::iter::repeat_n(' ', pad));
+                        out.push_str(cell);
+                    }
                 }
             }
-            text.truncate(text.trim_end().len());
-            text.push('\n');
-            text
+            out.truncate(out.trim_end_matches(' ').len());
+            out.push('\n');
         };
-        let mut out = line(&mut self.headers.iter().map(|(h, _)| h.as_str()));
+        line(&mut self.headers.iter().map(|(h, _)| h.as_str()));
         for row in &self.rows {
-            out.push_str(&line(&mut row.iter().map(String::as_str)));
+            line(&mut row.iter().map(String::as_str));
         }
         out
     }

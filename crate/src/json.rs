@@ -2,9 +2,10 @@
 //! the command line writes, the browser exports and `apply` reads back.
 //! The README documents every key.
 
-use crate::{AngleConvention, ScaleRule, Solution, Transform, Warning};
+use crate::{AngleConvention, PairResidual, ScaleRule, Solution, Transform, Warning};
 use nalgebra::{Matrix3, Vector3};
 use serde_json::{json, Value};
+use std::io::{self, Write};
 
 /// The schema name written in every solution file.
 pub const SOLUTION_SCHEMA: &str = "rototrans.solution/1";
@@ -24,6 +25,14 @@ pub const SOLUTION_SCHEMA: &str = "rototrans.solution/1";
 /// assert_eq!(json["pairs"][1]["id"], "2");
 /// ```
 pub fn solution_json(solution: &Solution) -> Value {
+    let mut document = summary_json(solution);
+    document["pairs"] = solution.pairs.iter().map(pair_json).collect();
+    document
+}
+
+/// The solution document without its `pairs`: everything but the per-pair
+/// results, small whatever the number of pairs.
+pub fn summary_json(solution: &Solution) -> Value {
     let t = &solution.transform;
     let (scale_rule, fixed_scale) = match solution.scale_rule {
         ScaleRule::Estimated => ("estimated", Value::Null),
@@ -61,20 +70,60 @@ pub fn solution_json(solution: &Solution) -> Value {
             "coordinate_frame": solution.angles_arcsec(AngleConvention::CoordinateFrame),
         },
         "inverse": transform_json(&solution.inverse()),
-        "pairs": solution.pairs.iter().map(|pair| json!({
-            "id": pair.id,
-            "used": pair.used,
-            "weight": pair.weight,
-            "predicted": vector(&pair.predicted),
-            "misclosure": vector(&pair.misclosure),
-            "misclosure_norm": pair.misclosure.norm(),
-            "source_correction": vector(&pair.source_correction),
-            "source_correction_norm": pair.source_correction.norm(),
-            "target_correction": vector(&pair.target_correction),
-            "target_correction_norm": pair.target_correction.norm(),
-        })).collect::<Vec<_>>(),
         "warnings": solution.warnings.iter().map(warning_json).collect::<Vec<_>>(),
     })
+}
+
+/// One entry of the document's `pairs`.
+pub fn pair_json(pair: &PairResidual) -> Value {
+    json!({
+        "id": pair.id,
+        "used": pair.used,
+        "weight": pair.weight,
+        "predicted": vector(&pair.predicted),
+        "misclosure": vector(&pair.misclosure),
+        "misclosure_norm": pair.misclosure.norm(),
+        "source_correction": vector(&pair.source_correction),
+        "source_correction_norm": pair.source_correction.norm(),
+        "target_correction": vector(&pair.target_correction),
+        "target_correction_norm": pair.target_correction.norm(),
+    })
+}
+
+/// Writes the solution document to `out`, indented, one pair per line, and
+/// without ever holding the whole document in memory (1e6 pairs stream).
+/// It parses to the same value as [`solution_json`].
+///
+/// # Examples
+/// ```
+/// use rototrans::{solution_json, solve, write_solution_json, Options, PointPair};
+/// let pairs = [
+///     PointPair::new("1", [0.0, 0.0, 0.0], [1.0, 0.0, 0.0]),
+///     PointPair::new("2", [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]),
+///     PointPair::new("3", [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]),
+/// ];
+/// let solution = solve(&pairs, &Options::default())?;
+/// let mut text = Vec::new();
+/// write_solution_json(&solution, &mut text)?;
+/// let parsed: serde_json::Value = serde_json::from_slice(&text)?;
+/// assert_eq!(parsed, solution_json(&solution));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn write_solution_json(solution: &Solution, out: &mut dyn Write) -> io::Result<()> {
+    let summary = serde_json::to_string_pretty(&summary_json(solution))?;
+    let head = summary.strip_suffix('}').unwrap_or(&summary).trim_end();
+    write!(out, "{head},\n  \"pairs\": [")?;
+    for (index, pair) in solution.pairs.iter().enumerate() {
+        let separator = if index == 0 { "" } else { "," };
+        write!(out, "{separator}\n    ")?;
+        serde_json::to_writer(&mut *out, &pair_json(pair))?;
+    }
+    let close = if solution.pairs.is_empty() {
+        ""
+    } else {
+        "\n  "
+    };
+    writeln!(out, "{close}]\n}}")
 }
 
 /// A transformation alone: `scale`, `quaternion`, `rotation`, `translation`.

@@ -46,7 +46,10 @@ pub use nalgebra;
 pub use angles::{rotation_angles, AngleConvention, ARCSEC_PER_RADIAN};
 pub use centroid::ReducedSums;
 pub use error::{Field, SolveError};
-pub use json::{k_json, solution_json, transform_from_json, transform_json, SOLUTION_SCHEMA};
+pub use json::{
+    k_json, pair_json, solution_json, summary_json, transform_from_json, transform_json,
+    write_solution_json, SOLUTION_SCHEMA,
+};
 pub use options::{
     Options, ScaleRule, DEGENERATE_EIGEN_GAP, MIRROR_IMPROVEMENT, MIRROR_MIN_MISFIT, WEAK_EIGEN_GAP,
 };

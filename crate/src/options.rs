@@ -1,20 +1,15 @@
 //! Options of a solve: the weight ratio `k` and the scale rule, one default each.
 
 /// How the scale `ρ` is found.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum ScaleRule {
     /// The least-squares scale of the paper, through `k` (2.17, 4.15). Default.
+    #[default]
     Estimated,
     /// Horn's symmetric scale `ρ = √(S/R)`, the same whatever `k`.
     Horn,
     /// A fixed scale; `Fixed(1.0)` is a rigid-body transformation.
     Fixed(f64),
-}
-
-impl Default for ScaleRule {
-    fn default() -> Self {
-        ScaleRule::Estimated
-    }
 }
 
 /// Relative eigen-gap `(λ1 − λ2)/λ1` of N below which a solve is refused:

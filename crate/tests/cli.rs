@@ -88,11 +88,12 @@ fn in_process(file: &str, options: Options, exclude: &[&str]) -> Value {
     solution_json(&solve(&pairs, &options).expect("fixture solves"))
 }
 
-/// The output is the in-process document, byte for byte (parsing it back
-/// would not do: serde_json may read a float one unit in the last place off).
+/// The output parses to the in-process document, every number exactly
+/// (serde_json reads floats back exactly with `float_roundtrip`).
 fn same_document(stdout: &str, expected: &Value) {
-    let pretty = serde_json::to_string_pretty(expected).expect("serialises");
-    assert_eq!(stdout, format!("{pretty}\n"), "the very same document");
+    let parsed: Value = serde_json::from_str(stdout).expect("the output is JSON");
+    assert_eq!(&parsed, expected, "the very same document");
+    assert!(stdout.ends_with("}\n"), "the document ends with a newline");
 }
 
 fn number(value: &Value) -> f64 {

@@ -38,23 +38,38 @@ pub fn write_output(
     output: Option<&Path>,
     stdout: &mut dyn Write,
 ) -> Result<(), CliError> {
+    write_streamed(output, stdout, |out| out.write_all(text.as_bytes()))
+}
+
+/// Lets `write` fill the output file or stdout through a buffer, so large
+/// outputs never sit in memory whole. A closed stdout pipe is not an error.
+pub fn write_streamed(
+    output: Option<&Path>,
+    stdout: &mut dyn Write,
+    write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+) -> Result<(), CliError> {
     match output {
-        Some(path) => std::fs::write(path, text).map_err(|e| {
-            CliError::data(
-                &path.display().to_string(),
-                format!("cannot write: {}", describe(&e)),
-            )
-        }),
-        None => match stdout
-            .write_all(text.as_bytes())
-            .and_then(|()| stdout.flush())
-        {
-            Err(e) if e.kind() != ErrorKind::BrokenPipe => Err(CliError::Data(format!(
-                "cannot write to stdout: {}",
-                describe(&e)
-            ))),
-            _ => Ok(()),
-        },
+        Some(path) => {
+            let fail = |e: io::Error| {
+                CliError::data(
+                    &path.display().to_string(),
+                    format!("cannot write: {}", describe(&e)),
+                )
+            };
+            let file = std::fs::File::create(path).map_err(fail)?;
+            let mut out = io::BufWriter::new(file);
+            write(&mut out).and_then(|()| out.flush()).map_err(fail)
+        }
+        None => {
+            let mut out = io::BufWriter::new(stdout);
+            match write(&mut out).and_then(|()| out.flush()) {
+                Err(e) if e.kind() != ErrorKind::BrokenPipe => Err(CliError::Data(format!(
+                    "cannot write to stdout: {}",
+                    describe(&e)
+                ))),
+                _ => Ok(()),
+            }
+        }
     }
 }
 

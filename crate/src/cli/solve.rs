@@ -4,11 +4,11 @@
 //! also said on stderr, where a person at the terminal sees them.
 
 use super::command::{Input, PairsInput, SolveArgs};
-use super::io::{read_text, write_output};
+use super::io::{read_text, write_output, write_streamed};
 use super::report::{report, Context, UnmatchedId};
 use super::CliError;
 use rototrans::parse::{parse_pairs, parse_two_tables, ParseError, ParsedPairs, Table};
-use rototrans::{solution_json, solve, PointPair, SolveError};
+use rototrans::{solve, write_solution_json, PointPair, SolveError};
 use std::io::{Read, Write};
 
 /// Runs `solve`.
@@ -24,11 +24,10 @@ pub fn run_solve(
     exclude(&mut pairs, &args.exclude, &input_name)?;
     let solution = solve(&pairs, &args.options)
         .map_err(|e| solve_error(&e, &parsed.lines, &args.input, &input_name))?;
-    let text = if args.json {
-        let mut json = serde_json::to_string_pretty(&solution_json(&solution))
-            .map_err(|e| CliError::Data(format!("cannot write the JSON solution: {e}")))?;
-        json.push('\n');
-        json
+    if args.json {
+        write_streamed(args.output.as_deref(), stdout, |out| {
+            write_solution_json(&solution, out)
+        })?;
     } else {
         let context = Context {
             input: input_name,
@@ -36,9 +35,8 @@ pub fn run_solve(
             has_weights: parsed.has_weights,
             unmatched: &unmatched,
         };
-        report(&solution, &context)
-    };
-    write_output(&text, args.output.as_deref(), stdout)?;
+        write_output(&report(&solution, &context), args.output.as_deref(), stdout)?;
+    }
     if args.json || args.output.is_some() {
         for warning in &solution.warnings {
             let _ = writeln!(stderr, "rototrans: warning: {warning}");

@@ -64,9 +64,10 @@ function decodePng(buffer) {
   return { width, height, channels, pixels };
 }
 
-/** Pixels differing from the background, and how many distinct colours they have. */
+/** Pixels differing from the background, how many distinct colours they have, and the white ones (highlight ring). */
 function inkOf(png) {
   let ink = 0;
+  let white = 0;
   const colours = new Set();
   for (let i = 0; i < png.width * png.height; i++) {
     const o = i * png.channels;
@@ -74,9 +75,10 @@ function inkOf(png) {
     if (rgb.some((v, c) => Math.abs(v - BACKGROUND[c]) > 12)) {
       ink++;
       colours.add(rgb.map((v) => v >> 4).join(','));
+      if (rgb.every((v) => v > 245)) white++;
     }
   }
-  return { ink, total: png.width * png.height, colours: colours.size };
+  return { ink, total: png.width * png.height, colours: colours.size, white };
 }
 
 /** The WebGL canvas's own pixels (no overlays): renders now and reads it back in the same task. */
@@ -190,6 +192,8 @@ test('hovering a point shows its id (as text) and its residual; show toggles the
   assert.equal(await page.locator('[data-plot-part="tooltip"] img').count(), 0, 'the id became markup');
   const hover = await page.evaluate(() => window.hovers.at(-1));
   assert.equal(hover.index, 1);
+  const ringed = await canvasInk(page);
+  assert.ok(ringed.white > 20, `the hovered pair is not ringed in white (${ringed.white} white pixels)`);
   assert.equal(hover.id, expected.id);
   assert.ok(Math.abs(hover.norm - expected.norm) < 1e-12);
   await app.screenshot(page, 'plot-hover');
@@ -197,6 +201,7 @@ test('hovering a point shows its id (as text) and its residual; show toggles the
   await page.mouse.move(2, 690);
   await page.waitForFunction(() => window.plotDemo.plot.tooltipText === '');
   assert.equal(await page.evaluate(() => window.hovers.at(-1)), null, 'leaving a point reports null');
+  assert.equal((await canvasInk(page)).white, 0, 'the ring stayed after the pointer left');
 
   const both = (await canvasInk(page)).ink;
   await page.selectOption('#show', 'target');

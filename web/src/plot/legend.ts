@@ -41,6 +41,8 @@ export class Legend {
   readonly #targetLabel: HTMLSpanElement;
   readonly #excludedRow: HTMLDivElement;
   readonly #excludedLabel: HTMLSpanElement;
+  readonly #excludedDisc: HTMLElement;
+  readonly #excludedSquare: HTMLElement;
   #last = '';
 
   constructor(container: HTMLElement) {
@@ -73,7 +75,10 @@ export class Legend {
     this.#predictedRow = this.#row(root, disc(MARKER_CSS, false), 'transformed source point b + ρBr');
     this.#targetRow = this.#row(root, square(MARKER_CSS, false), '');
     this.#targetLabel = this.#targetRow.lastElementChild as HTMLSpanElement;
-    this.#excludedRow = this.#row(root, hollowPair(), '');
+    const pair = hollowPair();
+    this.#excludedDisc = pair.children[0] as HTMLElement;
+    this.#excludedSquare = pair.children[1] as HTMLElement;
+    this.#excludedRow = this.#row(root, pair, '');
     this.#excludedLabel = this.#excludedRow.lastElementChild as HTMLSpanElement;
 
     element('div', { opacity: '0.7', marginTop: '4px' },
@@ -106,6 +111,8 @@ export class Legend {
       s.exaggeration === 1 ? 'target point s' : 'target point s, at the vector tip (offset × the factor)';
     this.#targetRow.style.display = s.show === 'predicted' ? 'none' : 'flex';
     this.#excludedRow.style.display = s.excluded > 0 ? 'flex' : 'none';
+    this.#excludedDisc.style.display = s.show === 'target' ? 'none' : 'inline-block';
+    this.#excludedSquare.style.display = s.show === 'predicted' ? 'none' : 'inline-block';
     this.#excludedLabel.textContent = `excluded from the fit (${s.excluded} of ${s.count}): hollow, grey, dashed`;
   }
 

@@ -5,7 +5,9 @@
  * Markers take their shape from a per-vertex flag, so one geometry holds
  * them all: a disc for a transformed source point, a square for a target
  * point, each hollow when the pair is excluded. A uniform hides either
- * kind (the `show` property) without touching the buffers. Vectors of
+ * kind (the `show` property) without touching the buffers, and another
+ * rings one slot's markers in white (the hovered or selected pair; WebGL 2's
+ * gl_VertexID gives the slot). Vectors of
  * excluded pairs are dashed (and grey, from their colour attribute).
  *
  * Colours are sRGB as given; the shaders write them unchanged.
@@ -19,9 +21,11 @@ attribute float aFlags;
 uniform float uSize;
 uniform float uShowPredicted;
 uniform float uShowTarget;
+uniform int uHighlight;
 varying vec3 vColor;
 varying float vSquare;
 varying float vHollow;
+varying float vHighlight;
 void main() {
   float square = mod(aFlags, 2.0);
   float hollow = step(1.5, aFlags);
@@ -29,13 +33,14 @@ void main() {
   vColor = aColor;
   vSquare = square;
   vHollow = hollow;
+  vHighlight = gl_VertexID / 2 == uHighlight ? 1.0 : 0.0;
   if (visible < 0.5) {
     gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
     gl_PointSize = 0.0;
     return;
   }
   gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-  gl_PointSize = uSize;
+  gl_PointSize = uSize * (1.0 + 0.8 * vHighlight);
 }
 `;
 
@@ -43,10 +48,16 @@ const MARKER_FRAGMENT = /* glsl */ `
 varying vec3 vColor;
 varying float vSquare;
 varying float vHollow;
+varying float vHighlight;
 void main() {
   vec2 p = gl_PointCoord * 2.0 - 1.0;
   float d = vSquare > 0.5 ? max(abs(p.x), abs(p.y)) / 0.82 : length(p);
   if (d > 1.0) discard;
+  if (vHighlight > 0.5 && d > 0.8) {
+    gl_FragColor = vec4(1.0);
+    return;
+  }
+  if (vHighlight > 0.5) d = d / 0.8;
   if (vHollow > 0.5 && d < 0.55) discard;
   vec3 c = (vHollow < 0.5 && d > 0.74) ? vColor * 0.3 : vColor;
   gl_FragColor = vec4(c, 1.0);
@@ -81,6 +92,7 @@ export function createMarkerMaterial(sizePx: number): ShaderMaterial {
       uSize: { value: sizePx },
       uShowPredicted: { value: 1 },
       uShowTarget: { value: 1 },
+      uHighlight: { value: -1 },
     },
     vertexShader: MARKER_VERTEX,
     fragmentShader: MARKER_FRAGMENT,

@@ -106,6 +106,7 @@ export class ResidualPlot extends EventTarget {
   #hoverFrame = 0;
   #hoverAt: { x: number; y: number } | null = null;
   #hovered = -1;
+  #selected = -1;
   #pointerFocus = false;
   #disposed = false;
 
@@ -272,6 +273,7 @@ export class ResidualPlot extends EventTarget {
     const buffers = buildSceneBuffers(data, this.#exaggeration);
     this.#data = data;
     this.#buffers = buffers;
+    this.#selected = -1;
     this.#excluded = data.used.reduce((sum, u) => sum + (u === 1 ? 0 : 1), 0);
     if (this.#auto) {
       this.#exaggeration = autoExaggeration(buffers.extent, buffers.maxNorm);
@@ -334,6 +336,8 @@ export class ResidualPlot extends EventTarget {
       u['uSize']!.value = this.#pointSize * renderer.getPixelRatio();
       u['uShowPredicted']!.value = this.#show === 'target' ? 0 : 1;
       u['uShowTarget']!.value = this.#show === 'predicted' ? 0 : 1;
+      const ringed = this.#hovered >= 0 ? this.#hovered : this.#selected;
+      u['uHighlight']!.value = ringed >= 0 && this.#buffers ? this.#buffers.slotOf[ringed]! : -1;
     }
     const count = this.#data?.count ?? 0;
     const sampled = this.#moving && count > this.#interactiveLimit;
@@ -518,7 +522,9 @@ export class ResidualPlot extends EventTarget {
 
   #tap(x: number, y: number, pointerType: string): void {
     const index = this.#pick(x, y);
+    this.#selected = index;
     if (pointerType !== 'mouse') this.#setHover(index, x, y);
+    this.#requestRender();
     this.dispatchEvent(new CustomEvent('select', { detail: this.#pickDetail(index) }));
   }
 
@@ -556,6 +562,7 @@ export class ResidualPlot extends EventTarget {
     }
     if (index === this.#hovered) return;
     this.#hovered = index;
+    this.#requestRender();
     this.dispatchEvent(new CustomEvent('hover', { detail }));
   }
 }

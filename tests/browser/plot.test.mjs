@@ -555,6 +555,7 @@ test('without WebGL the container shows a plain message and nothing throws', asy
   const message = await page.locator('[data-plot-part="no-webgl"]').textContent();
   assert.match(message ?? '', /needs WebGL/);
   assert.equal(await page.evaluate(() => window.plotDemo.plot.renderer), null);
+  await app.screenshot(page, 'plot-no-webgl');
   await page.evaluate(() => {
     const { plot, data } = window.plotDemo;
     plot.setData(data);
@@ -565,7 +566,6 @@ test('without WebGL the container shows a plain message and nothing throws', asy
   });
   assert.equal(await page.locator('[data-plot-part="no-webgl"]').count(), 0, 'dispose left the message');
   assert.deepEqual(pageErrors, []);
-  await app.screenshot(page, 'plot-no-webgl');
   await page.close();
 });
 

@@ -123,7 +123,11 @@ export class ResidualPlot extends EventTarget {
       this.#renderer = null;
     }
     if (!this.#renderer) {
-      this.#message = element('div', { padding: '1em', font: '14px system-ui, sans-serif' },
+      // Its own colours: the container's background is unknown.
+      this.#message = element('div', {
+        position: 'absolute', inset: '0', display: 'flex', alignItems: 'center', justifyContent: 'center',
+        padding: '1em', textAlign: 'center', font: '14px system-ui, sans-serif', color: '#e9eaee', background: '#15171c',
+      },
         'The 3D residual plot needs WebGL, which this browser does not provide here.', container);
       this.#message.dataset['plotPart'] = 'no-webgl';
       return;
@@ -133,7 +137,10 @@ export class ResidualPlot extends EventTarget {
     renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     const canvas = renderer.domElement;
     this.#canvas = canvas;
-    Object.assign(canvas.style, { display: 'block', width: '100%', height: '100%', touchAction: 'none', outline: 'none' });
+    // The focus ring is drawn inside the canvas: a plot filling its page would clip one outside.
+    Object.assign(canvas.style, {
+      display: 'block', width: '100%', height: '100%', touchAction: 'none', outline: 'none', outlineOffset: '-3px',
+    });
     canvas.tabIndex = 0;
     canvas.setAttribute('role', 'img');
     canvas.setAttribute('aria-label', 'Residual plot');

@@ -50,7 +50,7 @@ function isLocalFile(source: WasmSource): source is URL | string {
 /** Node's fs, imported only when running in Node; hidden from bundlers. */
 async function readFile(path: URL | string): Promise<Uint8Array> {
   const specifier = 'node:fs/promises';
-  const fs = (await import(/* @vite-ignore */ specifier)) as {
+  const fs = (await import(/* @vite-ignore */ /* webpackIgnore: true */ specifier)) as {
     readFile(path: URL | string): Promise<Uint8Array>;
   };
   return fs.readFile(path);

@@ -1,7 +1,7 @@
 //! `apply` across the boundary: a transformation (as JSON) on interleaved
 //! points.
 
-use crate::error::{input_error, Error};
+use crate::error::Fault;
 use wasm_bindgen::prelude::*;
 
 /// The images of `points` (interleaved x,y,z) under the transformation in
@@ -9,34 +9,79 @@ use wasm_bindgen::prelude::*;
 /// its inverse.
 #[wasm_bindgen]
 pub fn apply(transform: &str, points: &[f64], inverse: bool) -> Result<Vec<f64>, JsValue> {
+    images(transform, points, inverse).map_err(Fault::into_js)
+}
+
+fn images(transform: &str, points: &[f64], inverse: bool) -> Result<Vec<f64>, Fault> {
     let doc: serde_json::Value = serde_json::from_str(transform)
-        .map_err(|e| input_error("transform", &format!("transform: {e}")))?;
-    let forward = rototrans::transform_from_json(&doc).map_err(|e| input_error("transform", &e))?;
+        .map_err(|e| Fault::new("transform", format!("transform: {e}")))?;
+    let forward =
+        rototrans::transform_from_json(&doc).map_err(|message| Fault::new("transform", message))?;
     let transform = if inverse { forward.inverse() } else { forward };
-    if !points.chunks_exact(3).remainder().is_empty() {
-        return Err(input_error(
+    let chunks = points.chunks_exact(3);
+    if !chunks.remainder().is_empty() {
+        return Err(Fault::new(
             "points",
-            &format!(
+            format!(
                 "points: expected 3 coordinates per point, got {} numbers",
                 points.len()
             ),
         ));
     }
     let mut images = Vec::with_capacity(points.len());
-    for (index, p) in points.chunks_exact(3).enumerate() {
+    for (index, p) in chunks.enumerate() {
         if let Some(axis) = p.iter().position(|c| !c.is_finite()) {
-            return Err(non_finite(index + 1, axis));
+            let name = ["x", "y", "z"].get(axis).copied().unwrap_or("?");
+            return Err(Fault::new(
+                name,
+                format!("point {}: {name} is not a finite number", index + 1),
+            )
+            .at(index + 1));
         }
         images.extend(transform.apply([p[0], p[1], p[2]]));
     }
     Ok(images)
 }
 
-fn non_finite(row: usize, axis: usize) -> JsValue {
-    let name = ["x", "y", "z"].get(axis).copied().unwrap_or("?");
-    let error = Error::new(&format!("point {row}: {name} is not a finite number"));
-    error.set_kind("input");
-    error.set_row(row as f64);
-    error.set_field(name);
-    error.into()
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    const DOUBLE_AND_SHIFT: &str =
+        r#"{"scale": 2, "quaternion": [1, 0, 0, 0], "translation": [10, 0, 0]}"#;
+
+    #[test]
+    fn forward_and_inverse() {
+        let forward = images(DOUBLE_AND_SHIFT, &[1.0, 2.0, 3.0, 0.0, 0.0, 0.0], false).unwrap();
+        assert_eq!(forward, [12.0, 4.0, 6.0, 10.0, 0.0, 0.0]);
+        assert_eq!(
+            images(DOUBLE_AND_SHIFT, &forward, true).unwrap(),
+            [1.0, 2.0, 3.0, 0.0, 0.0, 0.0]
+        );
+        assert!(images(DOUBLE_AND_SHIFT, &[], false).unwrap().is_empty());
+    }
+
+    #[test]
+    fn faults_name_the_point_and_coordinate() {
+        let fault = images(
+            DOUBLE_AND_SHIFT,
+            &[1.0, 2.0, 3.0, 4.0, f64::NAN, 6.0],
+            false,
+        )
+        .unwrap_err();
+        assert_eq!((fault.field, fault.row), ("y", Some(2)));
+        assert_eq!(fault.message, "point 2: y is not a finite number");
+        let fault = images(DOUBLE_AND_SHIFT, &[1.0, 2.0], false).unwrap_err();
+        assert_eq!(
+            fault.message,
+            "points: expected 3 coordinates per point, got 2 numbers"
+        );
+        let fault = images(r#"{"scale": 0}"#, &[], false).unwrap_err();
+        assert_eq!(
+            (fault.field, fault.message.as_str()),
+            ("transform", "solution: \"scale\" must be greater than 0")
+        );
+        assert_eq!(images("{", &[], false).unwrap_err().field, "transform");
+    }
 }

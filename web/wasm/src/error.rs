@@ -43,13 +43,45 @@ extern "C" {
     pub(crate) fn set_field(this: &Error, field: &str);
 }
 
-/// A plain input failure (wrong array lengths, bad transform, …): an
-/// `Error` of kind `"input"` naming `field`.
-pub(crate) fn input_error(field: &str, message: &str) -> JsValue {
-    let error = Error::new(message);
-    error.set_kind("input");
-    error.set_field(field);
-    error.into()
+/// Input the core never sees because its shape is wrong (array lengths,
+/// ids, a transformation, a point): the field at fault, the point if one
+/// is, and the message. Plain data, so the checks can be tested natively.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Fault {
+    /// The argument or coordinate at fault (`"source"`, `"ids"`, `"y"`, …).
+    pub field: &'static str,
+    /// The 1-based number of the point at fault, if one is.
+    pub row: Option<usize>,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl Fault {
+    /// A fault in argument `field`.
+    pub fn new(field: &'static str, message: impl Into<String>) -> Self {
+        Fault {
+            field,
+            row: None,
+            message: message.into(),
+        }
+    }
+
+    /// The same fault, at point `row` (1-based).
+    pub fn at(mut self, row: usize) -> Self {
+        self.row = Some(row);
+        self
+    }
+
+    /// The JavaScript `Error` of kind `"input"`, with `field` and `row`.
+    pub fn into_js(self) -> JsValue {
+        let error = Error::new(&self.message);
+        error.set_kind("input");
+        error.set_field(self.field);
+        if let Some(row) = self.row {
+            error.set_row(row as f64);
+        }
+        error.into()
+    }
 }
 
 /// The solve failure `code` on option `field`, for failures the core has

@@ -1,7 +1,7 @@
 //! The core's parser across the boundary: text in, columns out (ids
 //! joined by U+001F, coordinates interleaved, lines as `Uint32Array`).
 
-use crate::error::Error;
+use crate::error::{Error, Fault};
 use crate::ids::join_ids;
 use rototrans::parse::{self, ParseError, ParsedPairs, Table};
 use serde_json::json;
@@ -97,13 +97,14 @@ impl ParsedPointsOutput {
 /// Point pairs from one table of text.
 #[wasm_bindgen]
 pub fn parse_pairs(text: &str) -> Result<ParsedPairsOutput, JsValue> {
-    pairs_output(parse::parse_pairs(text).map_err(|e| parse_error(&e))?)
+    pairs_output(parse::parse_pairs(text).map_err(|e| parse_error(&e))?).map_err(Fault::into_js)
 }
 
 /// Point pairs from a source and a target table, matched by id.
 #[wasm_bindgen]
 pub fn parse_two_tables(source: &str, target: &str) -> Result<ParsedPairsOutput, JsValue> {
     pairs_output(parse::parse_two_tables(source, target).map_err(|e| parse_error(&e))?)
+        .map_err(Fault::into_js)
 }
 
 /// Points to transform from text.
@@ -111,13 +112,13 @@ pub fn parse_two_tables(source: &str, target: &str) -> Result<ParsedPairsOutput,
 pub fn parse_points(text: &str) -> Result<ParsedPointsOutput, JsValue> {
     let points = parse::parse_points(text).map_err(|e| parse_error(&e))?;
     Ok(ParsedPointsOutput {
-        ids: join_ids(points.iter().map(|p| p.id.as_str()))?,
+        ids: join_ids(points.iter().map(|p| p.id.as_str())).map_err(Fault::into_js)?,
         points: points.iter().flat_map(|p| p.point).collect(),
         lines: points.iter().map(|p| line32(p.line)).collect(),
     })
 }
 
-fn pairs_output(parsed: ParsedPairs) -> Result<ParsedPairsOutput, JsValue> {
+fn pairs_output(parsed: ParsedPairs) -> Result<ParsedPairsOutput, Fault> {
     let n = parsed.pairs.len();
     let mut out = ParsedPairsOutput {
         ids: join_ids(parsed.pairs.iter().map(|p| p.id.as_str()))?,
@@ -162,4 +163,39 @@ fn parse_error(failure: &ParseError) -> JsValue {
         error.set_table(table_name(table));
     }
     error.into()
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pairs_become_columns() {
+        let parsed =
+            parse::parse_pairs("id,x,y,z,X,Y,Z,w\nA,1,2,3,4,5,6,2\nB,7,8,9,10,11,12,1\n").unwrap();
+        let mut out = pairs_output(parsed).unwrap();
+        assert_eq!(out.count(), 2);
+        assert_eq!(out.ids(), "A\u{1F}B");
+        assert!(out.has_weights());
+        assert_eq!(out.take_source(), [1.0, 2.0, 3.0, 7.0, 8.0, 9.0]);
+        assert_eq!(out.take_target(), [4.0, 5.0, 6.0, 10.0, 11.0, 12.0]);
+        assert_eq!(out.take_weights(), [2.0, 1.0]);
+        assert_eq!(out.take_lines(), [2, 3]);
+        assert_eq!(out.unmatched(), "[]");
+    }
+
+    #[test]
+    fn unmatched_ids_as_json() {
+        let parsed = parse::parse_two_tables("a 0 0 0\nb 1 0 0\n", "a 5 0 0\nc 1 1 1\n").unwrap();
+        let out = pairs_output(parsed).unwrap();
+        let unmatched: serde_json::Value = serde_json::from_str(&out.unmatched()).unwrap();
+        assert_eq!(
+            unmatched,
+            serde_json::json!([
+                {"id": "b", "table": "source", "line": 2},
+                {"id": "c", "table": "target", "line": 2}
+            ])
+        );
+    }
 }

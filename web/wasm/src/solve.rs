@@ -1,7 +1,7 @@
 //! `solve` across the boundary: columnar typed arrays in, the summary as
 //! JSON and the per-pair results as typed arrays out.
 
-use crate::error::{input_error, option_error, solve_error};
+use crate::error::{option_error, solve_error, Fault};
 use crate::ids::split_ids;
 use rototrans::{solution_json, Options, PointPair, ScaleRule, Solution};
 use wasm_bindgen::prelude::*;
@@ -79,24 +79,22 @@ pub fn solve(
     scale: &str,
     fixed_scale: f64,
 ) -> Result<SolveOutput, JsValue> {
-    let options = Options::default()
-        .with_k(k)
-        .with_scale(scale_rule(scale, fixed_scale)?);
-    let pairs = point_pairs(ids, source, target, weights, used)?;
+    let rule = scale_rule(scale, fixed_scale)
+        .map_err(|message| option_error("bad-scale-rule", "scale", &message))?;
+    let options = Options::default().with_k(k).with_scale(rule);
+    let pairs = point_pairs(ids, source, target, weights, used).map_err(Fault::into_js)?;
     let solution = rototrans::solve(&pairs, &options).map_err(|e| solve_error(&e))?;
     drop(pairs);
     Ok(output(solution))
 }
 
-fn scale_rule(scale: &str, fixed_scale: f64) -> Result<ScaleRule, JsValue> {
+fn scale_rule(scale: &str, fixed_scale: f64) -> Result<ScaleRule, String> {
     match scale {
         "estimated" => Ok(ScaleRule::Estimated),
         "horn" => Ok(ScaleRule::Horn),
         "fixed" => Ok(ScaleRule::Fixed(fixed_scale)),
-        other => Err(option_error(
-            "bad-scale-rule",
-            "scale",
-            &format!("scale must be \"estimated\", \"horn\" or \"fixed\", got \"{other}\""),
+        other => Err(format!(
+            "scale must be \"estimated\", \"horn\" or \"fixed\", got \"{other}\""
         )),
     }
 }
@@ -107,15 +105,15 @@ fn point_pairs(
     target: &[f64],
     weights: &[f64],
     used: &[u8],
-) -> Result<Vec<PointPair>, JsValue> {
+) -> Result<Vec<PointPair>, Fault> {
     let count = weights.len();
-    let check = |field: &str, len: usize, per_pair: usize| {
+    let check = |field: &'static str, len: usize, per_pair: usize| {
         if len == per_pair * count {
             Ok(())
         } else {
-            Err(input_error(
+            Err(Fault::new(
                 field,
-                &format!(
+                format!(
                     "{field}: expected {} numbers for {count} pairs, got {len}",
                     per_pair * count
                 ),
@@ -167,4 +165,76 @@ fn output(mut solution: Solution) -> SolveOutput {
             .push(pair.target_correction.norm());
     }
     out
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    const SOURCE: [f64; 9] = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+    const TARGET: [f64; 9] = [5.0, 0.0, 0.0, 5.0, 2.0, 0.0, 3.0, 0.0, 0.0];
+
+    #[test]
+    fn columns_become_pairs_in_order() {
+        let pairs = point_pairs(
+            "a\u{1F}b\u{1F}c",
+            &SOURCE,
+            &TARGET,
+            &[1.0, 2.0, 3.0],
+            &[1, 0, 1],
+        )
+        .unwrap();
+        assert_eq!(pairs.len(), 3);
+        assert_eq!(pairs[1].id, "b");
+        assert_eq!(pairs[1].source.x, 1.0);
+        assert_eq!(pairs[2].target.x, 3.0);
+        assert_eq!(pairs[2].weight, 3.0);
+        assert!(!pairs[1].used && pairs[2].used);
+    }
+
+    #[test]
+    fn lengths_must_fit_the_count() {
+        let fault =
+            point_pairs("a\u{1F}b\u{1F}c", &SOURCE[..8], &TARGET, &[1.0; 3], &[1; 3]).unwrap_err();
+        assert_eq!(fault.field, "source");
+        assert_eq!(
+            fault.message,
+            "source: expected 9 numbers for 3 pairs, got 8"
+        );
+        let fault =
+            point_pairs("a\u{1F}b\u{1F}c", &SOURCE, &TARGET, &[1.0; 3], &[1; 2]).unwrap_err();
+        assert_eq!(fault.field, "used");
+        let fault = point_pairs("a\u{1F}b", &SOURCE, &TARGET, &[1.0; 3], &[1; 3]).unwrap_err();
+        assert_eq!(fault.field, "ids");
+    }
+
+    #[test]
+    fn scale_rules_by_name() {
+        assert_eq!(scale_rule("horn", 0.0), Ok(ScaleRule::Horn));
+        assert_eq!(scale_rule("fixed", 2.0), Ok(ScaleRule::Fixed(2.0)));
+        assert_eq!(
+            scale_rule("Horn", 1.0),
+            Err("scale must be \"estimated\", \"horn\" or \"fixed\", got \"Horn\"".into())
+        );
+    }
+
+    #[test]
+    fn output_has_the_summary_without_pairs_and_one_column_entry_per_pair() {
+        let pairs = point_pairs("a\u{1F}b\u{1F}c", &SOURCE, &TARGET, &[1.0; 3], &[1; 3]).unwrap();
+        let solution = rototrans::solve(&pairs, &Options::default()).unwrap();
+        let expected = solution.pairs.clone();
+        let mut out = output(solution);
+        let summary: serde_json::Value = serde_json::from_str(&out.summary()).unwrap();
+        assert_eq!(summary["schema"], "rototrans.solution/1");
+        assert!(summary.get("pairs").is_none());
+        assert!((summary["scale"].as_f64().unwrap() - 2.0).abs() < 1e-12);
+        let misclosure = out.take_misclosure();
+        let norms = out.take_target_correction_norm();
+        assert_eq!(misclosure.len(), 9);
+        assert_eq!(misclosure[3..6], *expected[1].misclosure.as_slice());
+        assert_eq!(norms[2], expected[2].target_correction.norm());
+        assert_eq!(out.take_predicted().len(), 9);
+        assert!(out.take_predicted().is_empty(), "taken once");
+    }
 }

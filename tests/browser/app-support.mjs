@@ -1,0 +1,79 @@
+// Shared steps of the app's browser tests (tests/browser/app-*.test.mjs):
+// open the built app in a fresh browser context (own localStorage, optional
+// phone viewport, permissions), collect page errors, console errors, failed
+// loads and Content-Security-Policy violations, and wait for solutions.
+//
+// ROTOTRANS_APP_DIST points the tests at another build of the app than
+// dist/ (e.g. `vite build --outDir /tmp/app`); by default they use dist/.
+
+import path from 'node:path';
+import { ROOT, startApp } from './harness.mjs';
+
+/** The example data set the app opens with. */
+export const EXAMPLE = path.join(ROOT, 'web', 'public', 'examples', 'baden-wuerttemberg-7.csv');
+
+/** Serves the built app and launches Chromium (see harness.mjs). */
+export function startBuiltApp(options = {}) {
+  const root = process.env.ROTOTRANS_APP_DIST;
+  return startApp(root ? { ...options, root } : options);
+}
+
+/**
+ * Opens the app in a new browser context with `contextOptions` (viewport,
+ * hasTouch, permissions, …). Returns { page, context, errors, violations() }.
+ */
+export async function openApp(app, contextOptions = {}, urlPath = '/') {
+  const context = await app.browser.newContext({ viewport: { width: 1280, height: 800 }, ...contextOptions });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (error) => errors.push(`page error: ${error.message}`));
+  page.on('console', (message) => {
+    if (message.type() === 'error' && !message.text().startsWith('Failed to load resource')) errors.push(`console error: ${message.text()}`);
+  });
+  page.on('response', (response) => {
+    if (response.status() >= 400) errors.push(`HTTP ${response.status()}: ${response.url()}`);
+  });
+  await page.addInitScript(() => {
+    const w = /** @type {any} */ (window);
+    w.__cspViolations = [];
+    document.addEventListener('securitypolicyviolation', (event) => {
+      w.__cspViolations.push(`${event.violatedDirective}: ${event.blockedURI}`);
+    });
+  });
+  await page.goto(new URL(urlPath.replace(/^\//, ''), app.url).href);
+  return {
+    page,
+    context,
+    errors,
+    violations: () => page.evaluate(() => /** @type {any} */ (window).__cspViolations ?? []),
+  };
+}
+
+/** Waits for `#status` to settle on solved (throws with the page's words on error). */
+export async function waitSolved(page, timeout = 30_000) {
+  await page.waitForSelector('#status[data-state="solved"], #status[data-state="error"]', { timeout });
+  const state = await page.getAttribute('#status', 'data-state');
+  if (state !== 'solved') throw new Error(`the page says: ${await page.locator('#status').textContent()}`);
+}
+
+/** How many solutions the page has shown so far. */
+export function solveCount(page) {
+  return page.evaluate(() => /** @type {any} */ (window).__rototrans.solves);
+}
+
+/** Runs `action` and resolves once the page has shown a newer solution than before. */
+export async function afterNextSolve(page, action, timeout = 30_000) {
+  const before = await solveCount(page);
+  await action();
+  await page.waitForFunction((n) => /** @type {any} */ (window).__rototrans.solves > n, before, { timeout });
+}
+
+/** The full value of `[data-field=name]`. */
+export function fieldValue(page, name) {
+  return page.getAttribute(`[data-field="${name}"]`, 'data-value');
+}
+
+/** A number of the results panel by its name (the `data-name` of the value). */
+export async function resultText(page, name) {
+  return (await page.locator(`.rt-results .rt-num[data-name="${name}"]`).textContent())?.trim();
+}

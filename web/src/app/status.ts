@@ -1,0 +1,82 @@
+/**
+ * The page's state line and the summary of the solution. `#status` carries
+ * `data-state` (loading, solved, error) and says it in words with an icon,
+ * never by colour alone; the summary fields carry the full value in
+ * `data-value` (the translation as a JSON array) next to the rounded text.
+ */
+
+import type { Solution } from '../lib/types';
+import type { Progress } from '../worker/client';
+
+/** The states of the page. */
+export type PageState = 'loading' | 'solved' | 'error';
+
+const ICONS: Record<PageState, string> = { loading: '⏳', solved: '✓', error: '✗' };
+
+/** The element with `id`; the page is broken without it. */
+export function byId(id: string): HTMLElement {
+  const element = document.getElementById(id);
+  if (!element) throw new Error(`index.html has no #${id}`);
+  return element;
+}
+
+/** Sets `#status`: its state and its words. */
+export function setStatus(state: PageState, text: string): void {
+  const status = byId('status');
+  status.dataset['state'] = state;
+  status.textContent = `${ICONS[state]} ${text}`;
+  status.setAttribute('role', state === 'error' ? 'alert' : 'status');
+}
+
+function show(name: string, text: string, value: string = text): void {
+  const field = document.querySelector<HTMLElement>(`[data-field="${name}"]`);
+  if (!field) throw new Error(`index.html has no [data-field="${name}"]`);
+  field.textContent = text;
+  field.dataset['value'] = value;
+}
+
+/** Fills the summary with a solution of `dataset`. */
+export function showSummary(dataset: string, solution: Solution): void {
+  const units = solution.sigma0_units;
+  show('dataset', dataset);
+  show('scale', solution.scale.toFixed(12), String(solution.scale));
+  show('scale_ppm', `${solution.scale_ppm >= 0 ? '+' : ''}${solution.scale_ppm.toFixed(4)} ppm`, String(solution.scale_ppm));
+  show('translation', solution.translation.map((b) => b.toFixed(4)).join(', '), JSON.stringify(solution.translation));
+  show('sigma0', `${solution.sigma0.toFixed(4)} (${units} units)`, String(solution.sigma0));
+  show('used', `${solution.used} of ${solution.residuals.count}, ${solution.dof} degrees of freedom`, String(solution.used));
+  byId('solution').hidden = false;
+}
+
+/** Marks the summary stale (dimmed, with a note) or fresh. */
+export function setSummaryStale(stale: boolean): void {
+  byId('solution').classList.toggle('app-stale', stale);
+}
+
+const PHASES: Record<Progress['phase'], string> = {
+  loading: 'Loading the solver',
+  parsing: 'Parsing',
+  solving: 'Solving',
+  applying: 'Transforming',
+};
+
+/** Shows the progress indicator with a phase, or hides it with null. */
+export function showProgress(progress: Progress | { phase: 'reading'; done: number; total: number } | null, detail = ''): void {
+  const box = byId('progress-box');
+  const bar = byId('progress') as HTMLProgressElement;
+  const text = byId('progress-text');
+  if (progress === null) {
+    box.hidden = true;
+    box.dataset['phase'] = '';
+    return;
+  }
+  box.hidden = false;
+  box.dataset['phase'] = progress.phase;
+  if (progress.total > 0 && progress.done > 0 && progress.done < progress.total) {
+    bar.max = progress.total;
+    bar.value = progress.done;
+  } else {
+    bar.removeAttribute('value'); // indeterminate
+  }
+  const words = progress.phase === 'reading' ? 'Reading the file' : PHASES[progress.phase];
+  text.textContent = `${words}${detail ? ` ${detail}` : ''} …`;
+}

@@ -1,0 +1,138 @@
+/**
+ * What survives a reload, in localStorage under one key: the input texts
+ * (unless they are large, see {@link LARGE_TEXT}), the options (k, scale
+ * rule, fixed scale), the weights edited and the pairs excluded in the
+ * table (by id), the angle convention and the plot settings. Everything is
+ * checked when read back: a damaged entry is ignored, never trusted.
+ */
+
+import type { FullOptions } from '../ui/model-controls';
+import type { AngleConvention } from '../ui/results-panel';
+import type { PlotShow } from '../plot/types';
+import { isLarge, LARGE_TEXT, type InputState } from './input-state';
+
+/** The localStorage key (versioned: a new layout gets a new key). */
+export const STORAGE_KEY = 'rototrans.app/1';
+
+/** Table edits by pair id: a weight set by hand, or an exclusion. */
+export interface PairEdits {
+  weights: Record<string, number>;
+  excluded: string[];
+}
+
+/** The saved state. */
+export interface Saved {
+  input: InputState | null;
+  options: FullOptions;
+  edits: PairEdits;
+  convention: AngleConvention;
+  plot: { show: PlotShow; exaggeration: number | null };
+}
+
+/** What the last save did, for the note on screen. */
+export type SaveOutcome = 'saved' | 'input-too-large' | 'unavailable';
+
+/** Reads the saved state, or null if there is none or it does not check out. */
+export function loadSaved(storage: Storage | null = safeStorage()): Saved | null {
+  const raw = storage?.getItem(STORAGE_KEY);
+  if (!raw) return null;
+  try {
+    return check(JSON.parse(raw) as unknown);
+  } catch {
+    return null;
+  }
+}
+
+/** Saves the state; a large input is left out (the rest is still saved). */
+export function save(saved: Saved, storage: Storage | null = safeStorage()): SaveOutcome {
+  if (storage === null) return 'unavailable';
+  const large = saved.input !== null && isLarge(saved.input);
+  const record: Saved = large ? { ...saved, input: null, edits: { weights: {}, excluded: [] } } : saved;
+  try {
+    storage.setItem(STORAGE_KEY, JSON.stringify(serializable(record)));
+  } catch {
+    // Quota exceeded: keep at least the options.
+    try {
+      storage.setItem(STORAGE_KEY, JSON.stringify(serializable({ ...record, input: null, edits: { weights: {}, excluded: [] } })));
+    } catch {
+      return 'unavailable';
+    }
+    return 'input-too-large';
+  }
+  return large ? 'input-too-large' : 'saved';
+}
+
+/** Forgets everything saved. */
+export function clearSaved(storage: Storage | null = safeStorage()): void {
+  try {
+    storage?.removeItem(STORAGE_KEY);
+  } catch {
+    // nothing to do
+  }
+}
+
+/** The note shown under the input for a save outcome. */
+export function saveNote(outcome: SaveOutcome): string {
+  switch (outcome) {
+    case 'saved':
+      return 'Input, options, weights and exclusions are kept in this browser (localStorage) and come back after a reload.';
+    case 'input-too-large':
+      return `The input is larger than ${(LARGE_TEXT / 1e6).toFixed(0)} million characters: it is not saved in this browser (options are). Reload means loading the file again.`;
+    case 'unavailable':
+      return 'This browser does not let the page keep anything (localStorage unavailable): a reload starts afresh.';
+  }
+}
+
+function safeStorage(): Storage | null {
+  try {
+    return window.localStorage;
+  } catch {
+    return null;
+  }
+}
+
+function check(value: unknown): Saved | null {
+  if (!isRecord(value)) return null;
+  const options = value['options'];
+  const edits = value['edits'];
+  const plot = value['plot'];
+  if (!isRecord(options) || !isRecord(edits) || !isRecord(plot)) return null;
+  const k = options['k'] === 'inf' ? Infinity : options['k'];
+  const scale = options['scale'];
+  const fixedScale = options['fixedScale'];
+  if (typeof k !== 'number' || !(k >= 0)) return null;
+  if (scale !== 'estimated' && scale !== 'horn' && scale !== 'fixed') return null;
+  if (typeof fixedScale !== 'number' || !(fixedScale > 0) || !Number.isFinite(fixedScale)) return null;
+  const weights: Record<string, number> = {};
+  if (isRecord(edits['weights'])) {
+    for (const [id, w] of Object.entries(edits['weights'])) if (typeof w === 'number' && w > 0 && Number.isFinite(w)) weights[id] = w;
+  }
+  const excluded = Array.isArray(edits['excluded']) ? edits['excluded'].filter((id): id is string => typeof id === 'string') : [];
+  const convention = value['convention'] === 'coordinate_frame' ? 'coordinate_frame' : 'position_vector';
+  const show = plot['show'] === 'predicted' || plot['show'] === 'target' ? plot['show'] : 'both';
+  const exaggeration = typeof plot['exaggeration'] === 'number' && plot['exaggeration'] > 0 ? plot['exaggeration'] : null;
+  return { input: checkInput(value['input']), options: { k, scale, fixedScale }, edits: { weights, excluded }, convention, plot: { show, exaggeration } };
+}
+
+function checkInput(value: unknown): InputState | null {
+  if (!isRecord(value)) return null;
+  if (value['mode'] === 'pairs' && typeof value['text'] === 'string') {
+    return typeof value['file'] === 'string' ? { mode: 'pairs', text: value['text'], file: value['file'] } : { mode: 'pairs', text: value['text'] };
+  }
+  if (value['mode'] === 'tables' && typeof value['source'] === 'string' && typeof value['target'] === 'string') {
+    const state: InputState = { mode: 'tables', source: value['source'], target: value['target'] };
+    if (typeof value['sourceFile'] === 'string') state.sourceFile = value['sourceFile'];
+    if (typeof value['targetFile'] === 'string') state.targetFile = value['targetFile'];
+    return state;
+  }
+  return null;
+}
+
+function isRecord(value: unknown): value is Record<string, unknown> {
+  return typeof value === 'object' && value !== null && !Array.isArray(value);
+}
+
+/** JSON cannot hold Infinity: k = ∞ is written as "inf". */
+export function serializable(saved: Saved): unknown {
+  return { ...saved, options: { ...saved.options, k: saved.options.k === Infinity ? 'inf' : saved.options.k } };
+}

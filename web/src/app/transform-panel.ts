@@ -1,0 +1,135 @@
+/**
+ * `TransformPanel`: further points through the solved transformation.
+ * Paste points of the source system (`[id,] x, y, z`, any format the core
+ * reads) and read them in the target system, or the other way round with
+ * "Inverse"; download the result as CSV. Parsing and the transformation
+ * are the core's (`parsePoints`, `apply`), on this thread: such lists are
+ * short. Errors name their line and column.
+ */
+
+import { apply, init, parsePoints } from '../lib/index';
+import type { Solution } from '../lib/types';
+import { h } from '../ui/dom';
+import { describeError } from '../widget/describe-error';
+import { csvField, download } from './download';
+
+/** Rows shown on screen; the download has all of them. */
+const SHOWN_ROWS = 200;
+/** Typing pauses this long before the points are transformed. */
+const DEBOUNCE_MS = 250;
+
+/** Transforms further points with the current solution. */
+export class TransformPanel {
+  /** The panel's root element. */
+  readonly element: HTMLElement;
+  private solution: Solution | null = null;
+  private readonly input: HTMLTextAreaElement;
+  private readonly inverse: HTMLInputElement;
+  private readonly message: HTMLElement;
+  private readonly output: HTMLTableSectionElement;
+  private readonly outputHead: HTMLTableRowElement;
+  private readonly downloadButton: HTMLButtonElement;
+  private csv = '';
+  private timer = 0;
+
+  constructor() {
+    this.input = h('textarea', {
+      class: 'app-text app-text-short',
+      attrs: { id: 'transform-input', rows: '5', spellcheck: 'false', autocomplete: 'off', wrap: 'off', placeholder: 'id, x, y, z' },
+    });
+    this.inverse = h('input', { attrs: { type: 'checkbox', id: 'transform-inverse' } });
+    this.message = h('p', { class: 'app-hint', attrs: { 'aria-live': 'polite', 'data-role': 'transform-message' } });
+    this.outputHead = h('tr');
+    this.output = h('tbody');
+    this.downloadButton = h('button', { text: '⤓ Download transformed CSV', attrs: { type: 'button', 'data-action': 'download-transformed' } });
+    this.downloadButton.disabled = true;
+    this.downloadButton.addEventListener('click', () => {
+      if (this.csv !== '') download(this.inverse.checked ? 'rototrans-to-source.csv' : 'rototrans-to-target.csv', this.csv, 'text/csv');
+    });
+    this.input.addEventListener('input', () => {
+      clearTimeout(this.timer);
+      this.timer = window.setTimeout(() => void this.run(), DEBOUNCE_MS);
+    });
+    this.inverse.addEventListener('change', () => void this.run());
+    const label = h('label', { attrs: { for: 'transform-input' } });
+    const direction = h('span');
+    this.inverse.addEventListener('change', () => this.describe(label, direction));
+    this.describe(label, direction);
+    this.element = h(
+      'section',
+      { class: 'app-card app-transform-panel', attrs: { 'aria-labelledby': 'transform-title' } },
+      h('h2', { text: 'Transform further points', attrs: { id: 'transform-title' } }),
+      h('div', { class: 'app-transform-grid' },
+        h('div', { class: 'app-field' }, label, this.input,
+          h('div', { class: 'app-row' }, h('label', {}, this.inverse, ' Inverse: target → source'), direction)),
+        h('div', { class: 'app-field' },
+          h('div', { class: 'app-transform-out' }, h('table', { attrs: { 'aria-label': 'Transformed points' } }, h('thead', {}, this.outputHead), this.output)),
+          this.message,
+          h('div', { class: 'app-row' }, this.downloadButton)),
+      ),
+    );
+  }
+
+  /** Uses this solution from now on (re-transforms the points). */
+  setSolution(solution: Solution | null): void {
+    this.solution = solution;
+    void this.run();
+  }
+
+  private describe(label: HTMLElement, direction: HTMLElement): void {
+    const inverse = this.inverse.checked;
+    label.textContent = inverse ? 'Points to transform (target system)' : 'Points to transform (source system)';
+    direction.textContent = inverse ? 'r = ρ⁻¹·Bᵀ·(s − t)' : 's = t + ρ·B·r';
+    direction.className = 'app-hint';
+  }
+
+  private async run(): Promise<void> {
+    const text = this.input.value;
+    const solution = this.solution;
+    this.csv = '';
+    this.downloadButton.disabled = true;
+    this.input.removeAttribute('aria-invalid');
+    if (text.trim() === '') {
+      this.show([], [], new Float64Array(0));
+      this.message.textContent = 'Paste points, one per line: id, x, y, z (the id is optional).';
+      return;
+    }
+    if (solution === null) {
+      this.message.textContent = 'No solution yet: the points are transformed once the pairs solve.';
+      return;
+    }
+    try {
+      await init();
+      if (this.input.value !== text || this.solution !== solution) return;
+      const parsed = parsePoints(text);
+      const inverse = this.inverse.checked;
+      const out = apply(solution, parsed.points, { inverse });
+      const axes = inverse ? ['x', 'y', 'z'] : ['X', 'Y', 'Z'];
+      this.show(parsed.ids, axes, out);
+      const lines = [['id', ...axes].join(',')];
+      for (let i = 0; i < parsed.count; i++) {
+        lines.push([csvField(parsed.ids[i] ?? ''), out[3 * i], out[3 * i + 1], out[3 * i + 2]].join(','));
+      }
+      this.csv = `${lines.join('\n')}\n`;
+      this.downloadButton.disabled = false;
+      const more = parsed.count > SHOWN_ROWS ? ` (first ${SHOWN_ROWS} shown; the download has all)` : '';
+      this.message.textContent = `${parsed.count} ${parsed.count === 1 ? 'point' : 'points'} transformed to the ${inverse ? 'source' : 'target'} system${more}.`;
+    } catch (error) {
+      this.input.setAttribute('aria-invalid', 'true');
+      this.show([], [], new Float64Array(0));
+      this.message.textContent = `✗ ${error instanceof Error ? describeError(error) : String(error)}`;
+    }
+  }
+
+  private show(ids: string[], axes: string[], points: Float64Array): void {
+    this.outputHead.replaceChildren(...(axes.length ? ['id', ...axes] : []).map((text) => h('th', { text, attrs: { scope: 'col' } })));
+    const rows: HTMLTableRowElement[] = [];
+    const count = Math.min(ids.length, SHOWN_ROWS);
+    for (let i = 0; i < count; i++) {
+      rows.push(
+        h('tr', {}, h('td', { text: ids[i] ?? '' }), ...[0, 1, 2].map((j) => h('td', { class: 'rt-num', text: (points[3 * i + j] ?? NaN).toFixed(4) }))),
+      );
+    }
+    this.output.replaceChildren(...rows);
+  }
+}

@@ -11,26 +11,26 @@ beforeAll(async () => {
 
 const PAIR_KEYS = [
   'id',
+  'used',
+  'weight',
+  'predicted',
   'misclosure',
   'misclosure_norm',
-  'predicted',
   'source_correction',
   'source_correction_norm',
   'target_correction',
   'target_correction_norm',
-  'used',
-  'weight',
 ];
 
 describe('toSolutionDocument', () => {
-  it('has the summary keys and pairs, sorted as the core writes them, no residuals', () => {
+  it('has the summary keys in the core\'s order, then pairs; no residuals', () => {
     const solution = solve(pairs);
     const doc = toSolutionDocument(solution);
     const keys = Object.keys(doc);
-    expect(keys).toEqual([...keys].sort());
     expect(keys).not.toContain('residuals');
     const summaryKeys = Object.keys(solution).filter((key) => key !== 'residuals');
-    expect(keys).toEqual([...summaryKeys, 'pairs'].sort());
+    expect(keys).toEqual([...summaryKeys, 'pairs']);
+    expect(keys.slice(0, 3)).toEqual(['schema', 'scale', 'scale_ppm']);
     for (const key of ['schema', 'scale', 'quaternion', 'rotation', 'translation', 'k', 'inverse', 'warnings', 'sigma0']) {
       expect(keys).toContain(key);
     }

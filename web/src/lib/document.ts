@@ -1,8 +1,9 @@
 /**
  * The solution as the JSON document of schema `rototrans.solution/1`, the
  * same keys and values as `rototrans solve --json` writes: the summary and
- * one object per pair. Keys are in the order the core writes them
- * (alphabetical), so a serialised document reads like the command line's.
+ * one object per pair. Keys are in the order the core writes them (the
+ * summary in schema order, `pairs` last), so a serialised document reads
+ * like the command line's.
  */
 
 import type { PairDocument, Residuals, Solution, SolutionDocument, Vec3 } from './types.js';
@@ -14,13 +15,10 @@ import type { PairDocument, Residuals, Solution, SolutionDocument, Vec3 } from '
  */
 export function toSolutionDocument(solution: Solution): SolutionDocument {
   const { residuals, ...summary } = solution;
-  const entries: Array<[string, unknown]> = Object.entries(summary);
-  entries.push(['pairs', pairDocuments(residuals)]);
-  entries.sort(([a], [b]) => (a < b ? -1 : a > b ? 1 : 0));
-  return Object.fromEntries(entries) as unknown as SolutionDocument;
+  return { ...summary, pairs: pairDocuments(residuals) };
 }
 
-/** The pairs of the document, keys in the core's (alphabetical) order. */
+/** The pairs of the document, keys in the core's order. */
 function pairDocuments(residuals: Residuals): PairDocument[] {
   const out: PairDocument[] = new Array<PairDocument>(residuals.count);
   for (let i = 0; i < residuals.count; i++) {
@@ -29,15 +27,15 @@ function pairDocuments(residuals: Residuals): PairDocument[] {
     const targetCorrection = vec3(residuals.targetCorrection, i);
     out[i] = {
       id: residuals.ids[i] ?? '',
+      used: residuals.used[i] !== 0,
+      weight: residuals.weights[i] ?? 1,
+      predicted: vec3(residuals.predicted, i),
       misclosure,
       misclosure_norm: residuals.misclosureNorm[i] ?? norm(misclosure),
-      predicted: vec3(residuals.predicted, i),
       source_correction: sourceCorrection,
       source_correction_norm: residuals.sourceCorrectionNorm?.[i] ?? norm(sourceCorrection),
       target_correction: targetCorrection,
       target_correction_norm: residuals.targetCorrectionNorm?.[i] ?? norm(targetCorrection),
-      used: residuals.used[i] !== 0,
-      weight: residuals.weights[i] ?? 1,
     };
   }
   return out;

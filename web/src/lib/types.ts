@@ -133,15 +133,15 @@ export interface Solution extends Transform {
 /** One pair of the solution document (`pairs[i]` of `rototrans solve --json`). */
 export interface PairDocument {
   id: string;
+  used: boolean;
+  weight: number;
+  predicted: Vec3;
   misclosure: Vec3;
   misclosure_norm: number;
-  predicted: Vec3;
   source_correction: Vec3;
   source_correction_norm: number;
   target_correction: Vec3;
   target_correction_norm: number;
-  used: boolean;
-  weight: number;
 }
 
 /** The solution document of schema `rototrans.solution/1`, as `rototrans solve --json` writes it. */

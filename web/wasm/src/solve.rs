@@ -3,7 +3,7 @@
 
 use crate::error::{option_error, solve_error, Fault};
 use crate::ids::split_ids;
-use rototrans::{solution_json, Options, PointPair, ScaleRule, Solution};
+use rototrans::{summary_json, Options, PointPair, ScaleRule, Solution};
 use wasm_bindgen::prelude::*;
 
 /// A solved roto-translation held in wasm memory until the wrapper has
@@ -136,15 +136,11 @@ fn point_pairs(
         .collect())
 }
 
-fn output(mut solution: Solution) -> SolveOutput {
-    let pairs = std::mem::take(&mut solution.pairs);
-    let mut summary = solution_json(&solution);
-    if let Some(map) = summary.as_object_mut() {
-        map.remove("pairs");
-    }
+fn output(solution: Solution) -> SolveOutput {
+    let pairs = &solution.pairs;
     let n = pairs.len();
     let mut out = SolveOutput {
-        summary: summary.to_string(),
+        summary: summary_json(&solution).to_string(),
         predicted: Vec::with_capacity(3 * n),
         misclosure: Vec::with_capacity(3 * n),
         misclosure_norm: Vec::with_capacity(n),
@@ -153,7 +149,7 @@ fn output(mut solution: Solution) -> SolveOutput {
         target_correction: Vec::with_capacity(3 * n),
         target_correction_norm: Vec::with_capacity(n),
     };
-    for pair in &pairs {
+    for pair in pairs {
         out.predicted.extend(pair.predicted.iter());
         out.misclosure.extend(pair.misclosure.iter());
         out.misclosure_norm.push(pair.misclosure.norm());

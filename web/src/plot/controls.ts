@@ -9,8 +9,9 @@
  *   buttons hovers;
  * - with focus on the canvas, arrow keys orbit, + and − zoom, 0 resets.
  *
- * Every listener is registered with one AbortSignal, so `dispose` removes
- * them all at once.
+ * The element shows a focus ring while it has focus from the keyboard
+ * (not after a click or tap). Every listener is registered with one
+ * AbortSignal, so `dispose` removes them all at once.
  */
 
 /** What the controls drive; offsets and positions are CSS pixels on the canvas. */
@@ -26,6 +27,10 @@ export interface ControlHandlers {
   leave(): void;
   tap(x: number, y: number, pointerType: string): void;
 }
+
+/** Keyboard focus ring (drawn inside: a plot filling its page would clip one outside). */
+const FOCUS_OUTLINE = '2px solid #8fc3ff';
+const FOCUS_OFFSET = '-3px';
 
 /** A tap moves at most this many CSS pixels … */
 const TAP_SLOP_PX = 6;
@@ -50,6 +55,7 @@ export class PlotControls {
   #pinchDistance = 0;
   #pinchMid: Held = { x: 0, y: 0 };
   #tapStart: (Held & { time: number; moved: number; valid: boolean }) | null = null;
+  #pointerFocus = false;
 
   constructor(element: HTMLElement, handlers: ControlHandlers) {
     this.#element = element;
@@ -66,6 +72,16 @@ export class PlotControls {
     });
     element.addEventListener('contextmenu', (e) => e.preventDefault(), options);
     element.addEventListener('keydown', (e) => this.#key(e), options);
+    element.style.outlineOffset = FOCUS_OFFSET;
+    element.addEventListener('focus', () => this.#ring(!this.#pointerFocus), options);
+    element.addEventListener('blur', () => {
+      this.#pointerFocus = false;
+      this.#ring(false);
+    }, options);
+  }
+
+  #ring(on: boolean): void {
+    this.#element.style.outline = on ? FOCUS_OUTLINE : 'none';
   }
 
   /** Removes every listener. */
@@ -80,6 +96,7 @@ export class PlotControls {
   }
 
   #down(e: PointerEvent): void {
+    this.#pointerFocus = true;
     const p = this.#local(e);
     this.#held.set(e.pointerId, p);
     try {
@@ -166,6 +183,9 @@ export class PlotControls {
   }
 
   #key(e: KeyboardEvent): void {
+    // Keys after a click: from now on the keyboard is in use, show where focus is.
+    this.#pointerFocus = false;
+    this.#ring(true);
     if (e.altKey || e.ctrlKey || e.metaKey) return;
     const h = this.#handlers;
     switch (e.key) {

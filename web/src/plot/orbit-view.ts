@@ -76,6 +76,30 @@ export class OrbitView {
     this.target.addScaledVector(r, right).addScaledVector(u, up);
   }
 
+  /** Metres per CSS pixel on a viewport `heightPx` tall. */
+  metresPerPx(heightPx: number): number {
+    return (2 * this.halfHeight) / Math.max(1, heightPx);
+  }
+
+  /** Pans so that the content follows a pointer moved by (dx, dy) CSS pixels. */
+  panPx(dx: number, dy: number, heightPx: number, camera: OrthographicCamera): void {
+    const mpp = this.metresPerPx(heightPx);
+    this.pan(-dx * mpp, dy * mpp, camera);
+  }
+
+  /**
+   * Zooms by `factor` keeping the point (x, y) in place, CSS pixels on a
+   * width × height viewport; about the centre when x or y is NaN.
+   */
+  zoomAtPx(factor: number, x: number, y: number, width: number, height: number, camera: OrthographicCamera): void {
+    const before = this.metresPerPx(height);
+    this.zoom(factor);
+    const shift = before - this.metresPerPx(height);
+    if (Number.isFinite(x) && Number.isFinite(y)) {
+      this.pan((x - width / 2) * shift, -(y - height / 2) * shift, camera);
+    }
+  }
+
   /** Writes the state into the camera for a viewport of the given aspect (width / height). */
   apply(camera: OrthographicCamera, aspect: number): void {
     const distance = 20 * this.extent;

@@ -8,6 +8,7 @@
  */
 
 import type { Matrix4 } from 'three';
+import type { PlotData, PlotPick } from './types';
 
 /** Where to look, in CSS pixels on a viewport of width × height. */
 export interface PickQuery {
@@ -58,4 +59,16 @@ export function pickNearest(
     }
   }
   return best < 0 ? -1 : order[best >> 1]!;
+}
+
+/** The event detail for pair `index` (null for −1 or out of range). */
+export function pickDetail(data: PlotData, norms: Float64Array, index: number): PlotPick | null {
+  if (index < 0 || index >= data.count) return null;
+  const e = data.misclosure;
+  return {
+    index,
+    id: data.ids[index] ?? '',
+    residual: [e[3 * index]!, e[3 * index + 1]!, e[3 * index + 2]!],
+    norm: norms[index]!,
+  };
 }

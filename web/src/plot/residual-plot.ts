@@ -10,36 +10,22 @@
  * plain message instead.
  */
 
-import {
-  BufferAttribute,
-  BufferGeometry,
-  LineSegments,
-  Matrix4,
-  OrthographicCamera,
-  Points,
-  Scene,
-  type ShaderMaterial,
-  Vector3,
-  WebGLRenderer,
-} from 'three';
+import { Matrix4, OrthographicCamera, Vector3, WebGLRenderer } from 'three';
 import { PlotControls } from './controls';
-import { element } from './dom';
 import { Legend } from './legend';
-import { createMarkerMaterial, createVectorMaterial } from './materials';
 import { OrbitView } from './orbit-view';
-import { pickNearest } from './picking';
+import { pickDetail, pickNearest } from './picking';
+import { PlotScene } from './plot-scene';
 import { autoExaggeration, buildSceneBuffers, fillVectorPositions, type SceneBuffers } from './scene-buffers';
 import { Tooltip } from './tooltip';
 import type { PlotData, PlotPick, PlotShow, ResidualPlotEventMap } from './types';
 import { validatePlotData } from './validate';
-import { probeWebGL } from './webgl-probe';
+import { noWebGLMessage, probeWebGL } from './webgl-probe';
 
 /** Background of the canvas (sRGB). */
 const BACKGROUND = 0x15171c;
 /** A pointer within this many CSS pixels of a marker picks it. */
 const PICK_RADIUS_PX = 10;
-/** Keyboard focus ring, drawn only when focus did not come from a pointer. */
-const FOCUS_OUTLINE = '2px solid #8fc3ff';
 const SHOWS: readonly PlotShow[] = ['both', 'predicted', 'target'];
 /** Default interactiveLimit with a GPU: every set of up to this size is drawn whole. */
 const INTERACTIVE_LIMIT_GPU = 250_000;
@@ -75,21 +61,16 @@ export interface ResidualPlot {
 export class ResidualPlot extends EventTarget {
   readonly #container: HTMLElement;
   readonly #savedPosition: string;
-  readonly #abort = new AbortController();
   #renderer: WebGLRenderer | null = null;
   #canvas: HTMLCanvasElement | null = null;
   #message: HTMLElement | null = null;
-  #scene = new Scene();
+  #scene: PlotScene | null = null;
   #camera = new OrthographicCamera();
   #view = new OrbitView();
   #controls: PlotControls | null = null;
   #legend: Legend | null = null;
   #tooltip: Tooltip | null = null;
   #resizeObserver: ResizeObserver | null = null;
-  #markerMaterial: ShaderMaterial | null = null;
-  #vectorMaterial: ShaderMaterial | null = null;
-  #markers: Points | null = null;
-  #vectors: LineSegments | null = null;
   #data: PlotData | null = null;
   #buffers: SceneBuffers | null = null;
   #excluded = 0;
@@ -107,7 +88,6 @@ export class ResidualPlot extends EventTarget {
   #hoverAt: { x: number; y: number } | null = null;
   #hovered = -1;
   #selected = -1;
-  #pointerFocus = false;
   #disposed = false;
 
   constructor(container: HTMLElement) {
@@ -123,13 +103,7 @@ export class ResidualPlot extends EventTarget {
       this.#renderer = null;
     }
     if (!this.#renderer) {
-      // Its own colours: the container's background is unknown.
-      this.#message = element('div', {
-        position: 'absolute', inset: '0', display: 'flex', alignItems: 'center', justifyContent: 'center',
-        padding: '1em', textAlign: 'center', font: '14px system-ui, sans-serif', color: '#e9eaee', background: '#15171c',
-      },
-        'The 3D residual plot needs WebGL, which this browser does not provide here.', container);
-      this.#message.dataset['plotPart'] = 'no-webgl';
+      this.#message = noWebGLMessage(container);
       return;
     }
     const renderer = this.#renderer;
@@ -137,18 +111,14 @@ export class ResidualPlot extends EventTarget {
     renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     const canvas = renderer.domElement;
     this.#canvas = canvas;
-    // The focus ring is drawn inside the canvas: a plot filling its page would clip one outside.
-    Object.assign(canvas.style, {
-      display: 'block', width: '100%', height: '100%', touchAction: 'none', outline: 'none', outlineOffset: '-3px',
-    });
+    Object.assign(canvas.style, { display: 'block', width: '100%', height: '100%', touchAction: 'none', outline: 'none' });
     canvas.tabIndex = 0;
     canvas.setAttribute('role', 'img');
     canvas.setAttribute('aria-label', 'Residual plot');
     canvas.dataset['plotPart'] = 'canvas';
     container.appendChild(canvas);
 
-    this.#markerMaterial = createMarkerMaterial(this.#pointSize);
-    this.#vectorMaterial = createVectorMaterial();
+    this.#scene = new PlotScene();
     this.#legend = new Legend(container);
     this.#tooltip = new Tooltip(container);
     this.#controls = new PlotControls(canvas, {
@@ -161,20 +131,6 @@ export class ResidualPlot extends EventTarget {
       leave: () => this.#setHover(-1, 0, 0),
       tap: (x, y, type) => this.#tap(x, y, type),
     });
-    const signal = this.#abort.signal;
-    canvas.addEventListener('pointerdown', () => (this.#pointerFocus = true), { signal });
-    canvas.addEventListener('focus', () => {
-      if (!this.#pointerFocus) canvas.style.outline = FOCUS_OUTLINE;
-    }, { signal });
-    canvas.addEventListener('blur', () => {
-      canvas.style.outline = 'none';
-      this.#pointerFocus = false;
-    }, { signal });
-    canvas.addEventListener('keydown', () => {
-      this.#pointerFocus = false;
-      canvas.style.outline = FOCUS_OUTLINE;
-    }, { signal });
-
     this.#resizeObserver = new ResizeObserver(() => this.#resize());
     this.#resizeObserver.observe(container);
     this.#resize();
@@ -290,7 +246,7 @@ export class ResidualPlot extends EventTarget {
     if (!this.#renderer) return;
     this.#canvas?.setAttribute('aria-label',
       `3D residual plot of ${data.count} point pairs. Arrow keys rotate, plus and minus zoom, 0 resets the view.`);
-    this.#replaceObjects(buffers);
+    this.#scene?.setBuffers(buffers);
     if (old && sameNeighbourhood(old, buffers)) {
       // Re-express the view target in the new reduced coordinates.
       const t = this.#view.target;
@@ -338,23 +294,17 @@ export class ResidualPlot extends EventTarget {
     const renderer = this.#renderer;
     if (!renderer || this.#width === 0 || this.#height === 0) return;
     this.#view.apply(this.#camera, this.#aspect());
-    if (this.#markerMaterial) {
-      const u = this.#markerMaterial.uniforms;
-      u['uSize']!.value = this.#pointSize * renderer.getPixelRatio();
-      u['uShowPredicted']!.value = this.#show === 'target' ? 0 : 1;
-      u['uShowTarget']!.value = this.#show === 'predicted' ? 0 : 1;
-      const ringed = this.#hovered >= 0 ? this.#hovered : this.#selected;
-      u['uHighlight']!.value = ringed >= 0 && this.#buffers ? this.#buffers.slotOf[ringed]! : -1;
-    }
     const count = this.#data?.count ?? 0;
-    const sampled = this.#moving && count > this.#interactiveLimit;
-    const vertices = sampled ? 2 * Math.floor(this.#interactiveLimit) : Infinity;
-    this.#markers?.geometry.setDrawRange(0, vertices);
-    this.#vectors?.geometry.setDrawRange(0, vertices);
-    renderer.render(this.#scene, this.#camera);
+    const ringed = this.#hovered >= 0 ? this.#hovered : this.#selected;
+    this.#scene?.draw(renderer, this.#camera, {
+      pointSizePx: this.#pointSize * renderer.getPixelRatio(),
+      show: this.#show,
+      highlightSlot: ringed >= 0 && this.#buffers ? this.#buffers.slotOf[ringed]! : -1,
+      slots: this.#moving && count > this.#interactiveLimit ? this.#interactiveLimit : Infinity,
+    });
     this.#legend?.update({
       exaggeration: this.#exaggeration,
-      metresPerPx: (2 * this.#view.halfHeight) / this.#height,
+      metresPerPx: this.#view.metresPerPx(this.#height),
       maxNorm: this.#buffers?.maxNorm ?? 0,
       count: this.#data?.count ?? 0,
       excluded: this.#excluded,
@@ -370,11 +320,8 @@ export class ResidualPlot extends EventTarget {
     cancelAnimationFrame(this.#hoverFrame);
     clearTimeout(this.#restTimer);
     this.#controls?.dispose();
-    this.#abort.abort();
     this.#resizeObserver?.disconnect();
-    this.#removeObjects();
-    this.#markerMaterial?.dispose();
-    this.#vectorMaterial?.dispose();
+    this.#scene?.dispose();
     this.#legend?.dispose();
     this.#tooltip?.dispose();
     this.#message?.remove();
@@ -391,41 +338,9 @@ export class ResidualPlot extends EventTarget {
     this.#legend = null;
     this.#tooltip = null;
     this.#resizeObserver = null;
-    this.#markerMaterial = null;
-    this.#vectorMaterial = null;
     this.#data = null;
     this.#buffers = null;
-    this.#scene = new Scene();
-  }
-
-  #replaceObjects(b: SceneBuffers): void {
-    this.#removeObjects();
-    if (!this.#markerMaterial || !this.#vectorMaterial) return;
-    const markerGeometry = new BufferGeometry();
-    markerGeometry.setAttribute('position', new BufferAttribute(b.markerPositions, 3));
-    markerGeometry.setAttribute('aColor', new BufferAttribute(b.markerColors, 3));
-    markerGeometry.setAttribute('aFlags', new BufferAttribute(b.markerFlags, 1));
-    const vectorGeometry = new BufferGeometry();
-    vectorGeometry.setAttribute('position', new BufferAttribute(b.vectorPositions, 3));
-    vectorGeometry.setAttribute('aColor', new BufferAttribute(b.vectorColors, 3));
-    vectorGeometry.setAttribute('aAlong', new BufferAttribute(b.vectorAlong, 1));
-    this.#vectors = new LineSegments(vectorGeometry, this.#vectorMaterial);
-    this.#markers = new Points(markerGeometry, this.#markerMaterial);
-    // Bounds change with the exaggeration; the camera frames the data anyway.
-    this.#vectors.frustumCulled = false;
-    this.#markers.frustumCulled = false;
-    this.#markers.renderOrder = 1;
-    this.#scene.add(this.#vectors, this.#markers);
-  }
-
-  #removeObjects(): void {
-    for (const object of [this.#markers, this.#vectors]) {
-      if (!object) continue;
-      this.#scene.remove(object);
-      object.geometry.dispose();
-    }
-    this.#markers = null;
-    this.#vectors = null;
+    this.#scene = null;
   }
 
   #redrawVectors(): void {
@@ -434,10 +349,7 @@ export class ResidualPlot extends EventTarget {
     if (!data || !b) return;
     if (this.#auto) this.#exaggeration = autoExaggeration(b.extent, b.maxNorm);
     fillVectorPositions(data, b, this.#exaggeration);
-    for (const object of [this.#vectors, this.#markers]) {
-      const attribute = object?.geometry.getAttribute('position');
-      if (attribute) attribute.needsUpdate = true;
-    }
+    this.#scene?.positionsChanged();
     this.#changed();
   }
 
@@ -494,25 +406,16 @@ export class ResidualPlot extends EventTarget {
 
   #pan(dx: number, dy: number): void {
     this.#moved();
-    const mpp = (2 * this.#view.halfHeight) / this.#heightPx();
     this.#view.apply(this.#camera, this.#aspect());
-    this.#view.pan(-dx * mpp, dy * mpp, this.#camera);
+    this.#view.panPx(dx, dy, this.#height, this.#camera);
     this.#setHover(-1, 0, 0);
     this.#changed();
   }
 
   #zoomAt(factor: number, x: number, y: number): void {
     this.#moved();
-    const before = (2 * this.#view.halfHeight) / this.#heightPx();
-    this.#view.zoom(factor);
-    const after = (2 * this.#view.halfHeight) / this.#heightPx();
-    if (Number.isFinite(x) && Number.isFinite(y)) {
-      // Keep the point under the pointer where it is.
-      const ox = x - this.#width / 2;
-      const oy = y - this.#height / 2;
-      this.#view.apply(this.#camera, this.#aspect());
-      this.#view.pan(ox * (before - after), -oy * (before - after), this.#camera);
-    }
+    this.#view.apply(this.#camera, this.#aspect());
+    this.#view.zoomAtPx(factor, x, y, this.#width, this.#height, this.#camera);
     this.#setHover(-1, 0, 0);
     this.#changed();
   }
@@ -547,16 +450,7 @@ export class ResidualPlot extends EventTarget {
   }
 
   #pickDetail(index: number): PlotPick | null {
-    const data = this.#data;
-    const b = this.#buffers;
-    if (!data || !b || index < 0) return null;
-    const e = data.misclosure;
-    return {
-      index,
-      id: data.ids[index] ?? '',
-      residual: [e[3 * index]!, e[3 * index + 1]!, e[3 * index + 2]!],
-      norm: b.norms[index]!,
-    };
+    return this.#data && this.#buffers ? pickDetail(this.#data, this.#buffers.norms, index) : null;
   }
 
   #setHover(index: number, x: number, y: number): void {

@@ -30,3 +30,16 @@ export function probeWebGL(): WebGLProbe {
   gl.getExtension('WEBGL_lose_context')?.loseContext();
   return { webgl2: true, software: SOFTWARE.test(name) };
 }
+
+/** The plain message shown instead of the plot, filling the container with its own colours. */
+export function noWebGLMessage(container: HTMLElement): HTMLElement {
+  const message = document.createElement('div');
+  Object.assign(message.style, {
+    position: 'absolute', inset: '0', display: 'flex', alignItems: 'center', justifyContent: 'center',
+    padding: '1em', textAlign: 'center', font: '14px system-ui, sans-serif', color: '#e9eaee', background: '#15171c',
+  });
+  message.textContent = 'The 3D residual plot needs WebGL, which this browser does not provide here.';
+  message.dataset['plotPart'] = 'no-webgl';
+  container.appendChild(message);
+  return message;
+}

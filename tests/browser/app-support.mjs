@@ -6,6 +6,8 @@
 // ROTOTRANS_APP_DIST points the tests at another build of the app than
 // dist/ (e.g. `vite build --outDir /tmp/app`); by default they use dist/.
 
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { ROOT, startApp } from './harness.mjs';
 
@@ -76,4 +78,33 @@ export function fieldValue(page, name) {
 /** A number of the results panel by its name (the `data-name` of the value). */
 export async function resultText(page, name) {
   return (await page.locator(`.rt-results .rt-num[data-name="${name}"]`).textContent())?.trim();
+}
+
+/** The example's lines, and a copy of it with only the pairs whose ids pass `keep`. */
+export function exampleText(keep = () => true) {
+  const text = readFileSync(EXAMPLE, 'utf8');
+  return text
+    .split('\n')
+    .filter((line) => !/^\d+,/.test(line) || keep(line.split(',')[0]))
+    .join('\n');
+}
+
+/** Writes `files` ({ name: text }) into a fresh temp dir; returns { paths, remove() }. */
+export function tempFiles(files) {
+  const dir = mkdtempSync(path.join(tmpdir(), 'rototrans-app-'));
+  const paths = Object.entries(files).map(([name, text]) => {
+    const file = path.join(dir, name);
+    writeFileSync(file, text);
+    return file;
+  });
+  return { dir, paths, remove: () => rmSync(dir, { recursive: true, force: true }) };
+}
+
+/** Page coordinates of pair `index`'s marker in the plot (waits until it is drawn). */
+export async function markerPosition(page, index, which = 'predicted') {
+  await page.waitForFunction(() => /** @type {any} */ (window).__rototrans.plot?.screenPositionOf(0) != null);
+  const box = await page.locator('[data-role="plot"]').boundingBox();
+  const at = await page.evaluate(([i, w]) => /** @type {any} */ (window).__rototrans.plot.screenPositionOf(i, w), [index, which]);
+  if (!box || !at) throw new Error('the plot shows no marker for that pair');
+  return { x: box.x + at[0], y: box.y + at[1] };
 }

@@ -290,14 +290,35 @@ test('mouse, keyboard and touch orbit, zoom and pan the view', async () => {
     return Math.hypot(a[0] - b[0], a[1] - b[1]);
   };
 
-  // Mouse: drag orbits (the screen positions move), the wheel zooms in.
-  const start = await screenOf(page, 0);
+  // Mouse: a drag to the right turns the scene with it: the nearest point
+  // (lowest on screen, seen from above) moves right, the farthest left.
+  const extremes = () =>
+    page.evaluate(() => {
+      const { plot, data } = window.plotDemo;
+      let near = 0;
+      let far = 0;
+      const y = (i) => plot.screenPositionOf(i)[1];
+      for (let i = 1; i < data.count; i++) {
+        if (y(i) > y(near)) near = i;
+        if (y(i) < y(far)) far = i;
+      }
+      return { near, far };
+    });
+  const { near, far } = await extremes();
+  const near0 = await screenOf(page, near);
+  const far0 = await screenOf(page, far);
   await page.mouse.move(500, 350);
   await page.mouse.down();
-  await page.mouse.move(560, 330, { steps: 5 });
+  await page.mouse.move(540, 350, { steps: 5 });
   await page.mouse.up();
-  const orbited = await screenOf(page, 0);
-  assert.ok(Math.hypot(orbited[0] - start[0], orbited[1] - start[1]) > 5, 'dragging did not orbit');
+  const near1 = await screenOf(page, near);
+  const far1 = await screenOf(page, far);
+  assert.ok(near1[0] - near0[0] > 5, `the near point moved ${near1[0] - near0[0]} px on a drag right`);
+  assert.ok(far1[0] - far0[0] < -5, `the far point moved ${far1[0] - far0[0]} px on a drag right`);
+  await page.mouse.move(500, 350);
+  await page.mouse.down();
+  await page.mouse.move(500, 300, { steps: 5 });
+  await page.mouse.up();
   const g0 = await gap();
   await page.mouse.wheel(0, -300);
   await settle(page);

@@ -122,7 +122,8 @@ export class ResidualPlot extends EventTarget {
     this.#legend = new Legend(container);
     this.#tooltip = new Tooltip(container);
     this.#controls = new PlotControls(canvas, {
-      orbit: (dx, dy) => this.#orbitBy((-2 * Math.PI * dx) / this.#heightPx(), (Math.PI * dy) / this.#heightPx()),
+      // As three.js OrbitControls: the scene turns with the drag; dragging down raises the eye.
+      orbit: (dx, dy) => this.#orbitBy((2 * Math.PI * dx) / this.#heightPx(), (Math.PI * dy) / this.#heightPx()),
       orbitBy: (da, de) => this.#orbitBy(da, de),
       pan: (dx, dy) => this.#pan(dx, dy),
       zoomAt: (f, x, y) => this.#zoomAt(f, x, y),

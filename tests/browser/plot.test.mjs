@@ -162,6 +162,31 @@ test('the plot renders geocentric data, with legend, auto exaggeration and scale
   assert.match(facts.legend, /excluded from the fit \(\d+ of 300\)/);
   await app.screenshot(page, 'plot-default');
 
+  // A set exaggeration turns auto off and re-draws; auto brings the computed one back.
+  const manual = await page.evaluate(async () => {
+    const { plot } = window.plotDemo;
+    const vectorTip = () => plot.screenPositionOf(0, 'target');
+    const from = plot.screenPositionOf(0, 'predicted');
+    const before = vectorTip();
+    const auto = plot.exaggerationUsed;
+    plot.exaggeration = 2 * auto;
+    await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+    const after = vectorTip();
+    const state = {
+      auto: plot.autoExaggeration,
+      used: plot.exaggerationUsed,
+      legend: document.querySelector('[data-plot-part="exaggeration"]').textContent,
+      ratio: Math.hypot(after[0] - from[0], after[1] - from[1]) / Math.hypot(before[0] - from[0], before[1] - from[1]),
+    };
+    plot.autoExaggeration = true;
+    return { ...state, back: plot.exaggerationUsed, expected: 2 * auto };
+  });
+  assert.equal(manual.auto, false);
+  assert.equal(manual.used, manual.expected);
+  assert.equal(manual.legend.replace(/\s/g, ''), String(manual.expected));
+  assert.ok(Math.abs(manual.ratio - 2) < 1e-4, `doubling the exaggeration made the vector ${manual.ratio}× as long`);
+  assert.equal(manual.back, facts.used);
+
   // Renders on demand: idle, no frames are drawn.
   const frames = () => page.evaluate(() => window.plotDemo.plot.renderer.info.render.frame);
   const before = await frames();

@@ -1,11 +1,21 @@
 // Vite: the browser app lives in web/ (web/index.html, static files in
 // web/public/), builds to dist/ with relative URLs so the built folder can
 // be served from any path. The WebAssembly comes from web/pkg/ (wasm-pack).
+import { readdirSync } from 'node:fs';
+import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
 
 const web = fileURLToPath(new URL('./web', import.meta.url));
 const dist = fileURLToPath(new URL('./dist', import.meta.url));
+
+/** The pages: the app and every example page in web/examples/. */
+const pages = Object.fromEntries([
+  ['index', path.join(web, 'index.html')],
+  ...readdirSync(path.join(web, 'examples'))
+    .filter((name) => name.endsWith('.html'))
+    .map((name) => [`examples/${name.slice(0, -'.html'.length)}`, path.join(web, 'examples', name)]),
+]);
 
 /** The port `npm start` tries first; the next free one is taken if it is busy. */
 export const DEFAULT_PORT = 5173;
@@ -17,6 +27,7 @@ export default defineConfig({
     outDir: dist,
     emptyOutDir: true,
     target: 'es2022',
+    rollupOptions: { input: pages },
   },
   server: { host: '127.0.0.1', port: DEFAULT_PORT, strictPort: false },
   preview: { host: '127.0.0.1', port: DEFAULT_PORT, strictPort: false },

@@ -36,10 +36,8 @@ pub(crate) fn split<'a>(
     fields.clear();
     let bytes = line.as_bytes();
     let blank = |b: u8| b == b' ' || b == b'\t';
-    let ends_field = |b: u8| match delimiter.byte() {
-        Some(d) => b == d || b == b'#',
-        None => blank(b) || b == b'#',
-    };
+    let stops = stops(delimiter);
+    let ends_field = |b: u8| stops[usize::from(b)];
     // Tabs and whitespace come in runs; commas and semicolons one per field.
     let runs = matches!(delimiter, Delimiter::Tab | Delimiter::Whitespace);
     let mut i = 0;
@@ -75,7 +73,11 @@ pub(crate) fn split<'a>(
             while i < bytes.len() && !ends_field(bytes[i]) {
                 i += 1;
             }
-            let text = line[start..i].trim_end_matches([' ', '\t']);
+            let mut end = i;
+            while end > start && blank(bytes[end - 1]) {
+                end -= 1;
+            }
+            let text = &line[start..end];
             Field {
                 text: Cow::Borrowed(text),
                 quoted: false,
@@ -87,6 +89,30 @@ pub(crate) fn split<'a>(
             Some(d) if bytes.get(i) == Some(&d) => i += 1,
             _ => return Ok(()),
         }
+    }
+}
+
+/// The bytes that end an unquoted field, per delimiter: a lookup table is
+/// the cheapest test in the loop that touches every byte of the input.
+fn stops(delimiter: Delimiter) -> &'static [bool; 256] {
+    const fn table(ends: &[u8]) -> [bool; 256] {
+        let mut table = [false; 256];
+        let mut i = 0;
+        while i < ends.len() {
+            table[ends[i] as usize] = true;
+            i += 1;
+        }
+        table
+    }
+    const COMMA: [bool; 256] = table(b",#");
+    const SEMICOLON: [bool; 256] = table(b";#");
+    const TAB: [bool; 256] = table(b"\t#");
+    const WHITESPACE: [bool; 256] = table(b" \t#");
+    match delimiter {
+        Delimiter::Comma => &COMMA,
+        Delimiter::Semicolon => &SEMICOLON,
+        Delimiter::Tab => &TAB,
+        Delimiter::Whitespace => &WHITESPACE,
     }
 }
 

@@ -37,7 +37,7 @@ pub(crate) fn read<const N: usize>(text: &str, spec: &Spec) -> Result<Rows<N>, P
     let delimiter = delimiter::detect(text);
     let mut fields: Vec<Field<'_>> = Vec::with_capacity(16);
     let mut layout: Option<(Layout, usize)> = None;
-    let mut rows = Vec::new();
+    let mut rows = Vec::with_capacity(line_count(text));
     let mut blank_only = true;
     for (line, content) in numbered_lines(text) {
         if content.is_empty() {
@@ -83,6 +83,11 @@ pub(crate) fn read<const N: usize>(text: &str, spec: &Spec) -> Result<Rows<N>, P
             "no data rows (only comments and blank lines)",
         )),
     }
+}
+
+/// How many lines `text` has: room for every row, reserved at once.
+fn line_count(text: &str) -> usize {
+    text.bytes().filter(|&b| b == b'\n').count() + 1
 }
 
 /// The positional layout fixed by the first data row.

@@ -1,5 +1,5 @@
 // `npm run build`: bootstrap, the WebAssembly package (web/pkg/), then the
-// app with Vite (dist/).
+// app with Vite (dist/) and the embeddable <rototrans-solver> (dist/widget/).
 
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -7,13 +7,21 @@ import { bootstrap } from './bootstrap.mjs';
 import { buildWasm } from './build-wasm.mjs';
 import { run } from './lib/run.mjs';
 
+/** The Vite builds, in order: the app empties dist/, so it goes first. */
+export const VITE_BUILDS = [
+  ['vite build (app)', ['build']],
+  ['vite build (widget)', ['build', '-c', 'vite.widget.config.ts']],
+];
+
 /** Builds web/pkg/ and dist/; expects nothing but a bootstrapped machine. */
 export async function build() {
   await bootstrap();
   console.log('\n━━ wasm-pack ━━');
   await buildWasm();
-  console.log('\n━━ vite build ━━');
-  await run('vite', ['build']);
+  for (const [name, args] of VITE_BUILDS) {
+    console.log(`\n━━ ${name} ━━`);
+    await run('vite', args);
+  }
 }
 
 if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {

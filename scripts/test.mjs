@@ -5,6 +5,7 @@
 
 import { bootstrap } from './bootstrap.mjs';
 import { WASM_PACK_ARGS } from './build-wasm.mjs';
+import { VITE_BUILDS } from './build.mjs';
 import { run, seconds, show } from './lib/run.mjs';
 
 /** [name, command, args]: the checks after the bootstrap. */
@@ -16,7 +17,7 @@ const STEPS = [
   ['wasm-pack', 'wasm-pack', WASM_PACK_ARGS],
   ['tsc', 'tsc', ['--noEmit', '-p', 'tsconfig.json']],
   ['vitest', 'vitest', ['run']],
-  ['vite build', 'vite', ['build']],
+  ...VITE_BUILDS.map(([name, args]) => [name, 'vite', args]),
   ['browser tests', 'node', ['--test', '--test-reporter=spec', 'tests/browser/']],
 ];
 

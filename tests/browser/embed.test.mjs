@@ -17,16 +17,28 @@ import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { DIST, ROOT, startApp } from './harness.mjs';
 
-/** The built widget (vite build -c vite.widget.config.ts). */
-export const WIDGET_DIST = path.join(DIST, 'widget');
+/**
+ * Puts the built widget at `target`: a copy of dist/widget/ when it has been
+ * built, else a fresh build of vite.widget.config.ts straight into `target`
+ * (so this test needs nothing but web/pkg/, and parallel test files never
+ * write the same directory).
+ */
+function placeWidget(target) {
+  const built = path.join(DIST, 'widget');
+  if (existsSync(path.join(built, 'rototrans-solver.js'))) {
+    cpSync(built, target, { recursive: true });
+    return;
+  }
+  execFileSync(path.join(ROOT, 'node_modules', '.bin', 'vite'), ['build', '-c', 'vite.widget.config.ts', '--outDir', target, '--logLevel', 'warn'], {
+    cwd: ROOT,
+    stdio: ['ignore', 'inherit', 'inherit'],
+  });
+}
 
 /** Copies the widget build and the example page into a fresh temp dir; returns { dir, remove() }. */
-export function embedSite() {
-  if (!existsSync(path.join(WIDGET_DIST, 'rototrans-solver.js'))) {
-    throw new Error(`${WIDGET_DIST}/rototrans-solver.js is missing: build it first (npx vite build -c vite.widget.config.ts)`);
-  }
+function embedSite() {
   const dir = mkdtempSync(path.join(tmpdir(), 'rototrans-embed-'));
-  cpSync(WIDGET_DIST, path.join(dir, 'widget'), { recursive: true });
+  placeWidget(path.join(dir, 'widget'));
   mkdirSync(path.join(dir, 'examples'));
   cpSync(path.join(ROOT, 'web', 'examples', 'embed.html'), path.join(dir, 'examples', 'embed.html'));
   cpSync(
@@ -41,7 +53,7 @@ export function embedSite() {
 }
 
 /** Resolves when every listed element (by id) has a solution. */
-export async function waitSolved(page, ids, timeout = 30_000) {
+async function waitSolved(page, ids, timeout = 30_000) {
   await page.waitForFunction(
     (list) => list.every((id) => document.getElementById(id)?.solution != null),
     ids,
@@ -53,7 +65,7 @@ export async function waitSolved(page, ids, timeout = 30_000) {
  * Runs `action` in the page and resolves with the detail summary of the next
  * `type` event ('solved' or 'error') fired by element `id`.
  */
-export async function nextEvent(page, id, type, action) {
+async function nextEvent(page, id, type, action) {
   await page.evaluate(
     ([elementId, eventType]) => {
       const w = /** @type {any} */ (window);

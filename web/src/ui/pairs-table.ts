@@ -194,8 +194,10 @@ export class PairsTable extends EventTarget {
     this.residuals = null;
   }
 
+  /** A click on a header: first direction, the other, then input order; back to the top to show the extreme. */
   private cycleSort(key: SortKey): void {
     const first: Direction = startsDescending(key) ? 'descending' : 'ascending';
+    this.scroller.scrollTop = 0;
     if (this.sort.key !== key) this.sortBy(key, first);
     else if (this.sort.direction === first) this.sortBy(key, first === 'descending' ? 'ascending' : 'descending');
     else this.sortBy('input', 'ascending');

@@ -103,7 +103,9 @@ export function tempFiles(files) {
 /** Page coordinates of pair `index`'s marker in the plot (waits until it is drawn). */
 export async function markerPosition(page, index, which = 'predicted') {
   await page.waitForFunction(() => /** @type {any} */ (window).__rototrans.plot?.screenPositionOf(0) != null);
-  const box = await page.locator('[data-role="plot"]').boundingBox();
+  const plot = page.locator('[data-role="plot"]');
+  await plot.scrollIntoViewIfNeeded();
+  const box = await plot.boundingBox();
   const at = await page.evaluate(([i, w]) => /** @type {any} */ (window).__rototrans.plot.screenPositionOf(i, w), [index, which]);
   if (!box || !at) throw new Error('the plot shows no marker for that pair');
   return { x: box.x + at[0], y: box.y + at[1] };

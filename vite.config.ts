@@ -27,7 +27,7 @@ export default defineConfig({
     outDir: dist,
     emptyOutDir: true,
     target: 'es2022',
-    rollupOptions: { input: pages },
+    rolldownOptions: { input: pages },
   },
   server: { host: '127.0.0.1', port: DEFAULT_PORT, strictPort: false },
   preview: { host: '127.0.0.1', port: DEFAULT_PORT, strictPort: false },

@@ -1,5 +1,8 @@
 // The size of what a page downloads: the wasm module (web/pkg/) and the
-// built app (dist/), raw, gzip and brotli. Run after a build:
+// built app (dist/), raw, gzip and brotli, then the embeddable widget
+// (dist/widget/: the element's module, its chunks with three.js, the worker
+// and the wasm) against its budget of 300 KiB gzip. A benchmark, not a test:
+// it reports, it does not fail. Run after a build:
 //
 //     node scripts/size-report.mjs
 
@@ -46,6 +49,41 @@ export function sizeReport() {
   return rows;
 }
 
+/** The widget's gzip budget: all of dist/widget/ a page can download. */
+export const WIDGET_BUDGET_GZIP = 300 * 1024;
+
+/**
+ * Totals for dist/widget/: everything (JS + wasm, three.js included) and
+ * what is fetched before the first solution shows (the entry module, the
+ * worker and the wasm; the plot chunk with three.js follows). Returns the
+ * totals, or null when the widget is not built.
+ */
+export function widgetSizeReport() {
+  const dir = path.join(ROOT, 'dist', 'widget');
+  if (!existsSync(dir)) {
+    console.log('widget size: dist/widget/ not built (vite build -c vite.widget.config.ts)');
+    return null;
+  }
+  const all = files(dir)
+    .filter((file) => /\.(js|wasm)$/.test(file))
+    .map((file) => {
+      const bytes = readFileSync(file);
+      return { file: path.relative(dir, file), raw: bytes.length, gzip: gzipSync(bytes, { level: 9 }).length };
+    });
+  const sum = (rows, key) => rows.reduce((total, r) => total + r[key], 0);
+  const firstPaint = all.filter((r) => !r.file.startsWith(`chunks${path.sep}`) || !/plot/.test(r.file));
+  const total = { raw: sum(all, 'raw'), gzip: sum(all, 'gzip') };
+  const first = { raw: sum(firstPaint, 'raw'), gzip: sum(firstPaint, 'gzip') };
+  console.log('\nwidget (dist/widget/)');
+  for (const r of all) console.log(`  ${r.file.padEnd(44)}  ${kib(r.raw)}  ${kib(r.gzip)} gzip`);
+  console.log(`  ${'all: JS + wasm, three.js included'.padEnd(44)}  ${kib(total.raw)}  ${kib(total.gzip)} gzip`);
+  console.log(`  ${'before the plot (entry + worker + wasm)'.padEnd(44)}  ${kib(first.raw)}  ${kib(first.gzip)} gzip`);
+  const verdict = total.gzip <= WIDGET_BUDGET_GZIP ? 'within' : 'OVER';
+  console.log(`  budget ${kib(WIDGET_BUDGET_GZIP).trim()} gzip: ${verdict} (${((100 * total.gzip) / WIDGET_BUDGET_GZIP).toFixed(0)} %)`);
+  return { total, first, files: all };
+}
+
 if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
   sizeReport();
+  widgetSizeReport();
 }

@@ -1,6 +1,6 @@
 //! The text input parser from the outside: every accepted format (fixtures
 //! in `tests/parse/`) and every error message, with its line and column.
-#![allow(clippy::unwrap_used)]
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use rototrans::parse::{parse_pairs, parse_points, parse_two_tables, ParseError, Table};
 use rototrans::PointPair;

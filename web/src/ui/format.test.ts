@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { arcsec, exact, k, length, parseK, parsePositive, ppm, scale } from './format';
+import { arcsec, exact, fixed, k, length, parseK, parsePositive, ppm, scale } from './format';
 import { K_LAST_POSITION, kAt, positionOf } from './k-scale';
 
 describe('parseK', () => {
@@ -64,6 +64,14 @@ describe('display formats', () => {
     expect(scale(1.0000055825)).toBe('1.000005582500');
     expect(scale(2.5)).toBe('2.50000000000');
     expect(arcsec(-0.98765)).toBe('-0.9877');
+  });
+  it('never shows a negative zero', () => {
+    expect(arcsec(-1e-12)).toBe('0.0000');
+    expect(fixed(-0.0000001, 6)).toBe('0.000000');
+    expect(fixed(-0.25, 1)).toBe('-0.3');
+    expect(length(-0.00004, 4)).toBe('-4.00e-5');
+    expect(ppm(-1e-9)).toBe('0.0000');
+    expect(ppm(1e-9)).toBe('0.0000');
   });
   it('copies exact values', () => {
     expect(Number(exact(0.1 + 0.2))).toBe(0.1 + 0.2);

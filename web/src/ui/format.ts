@@ -4,6 +4,12 @@
  * ({@link exact}).
  */
 
+/** `toFixed` without a minus sign on values that round to zero ("-0.0000" → "0.0000"). */
+export function fixed(value: number, decimals: number): string {
+  const text = value.toFixed(decimals);
+  return /^-0\.?0*$/.test(text) ? text.slice(1) : text;
+}
+
 /** Shortest text that reads back as the same double. */
 export function exact(value: number): string {
   if (value === Infinity) return 'inf';
@@ -15,30 +21,30 @@ export function exact(value: number): string {
 export function length(value: number, decimals = 4): string {
   if (!Number.isFinite(value)) return String(value);
   if (value !== 0 && Math.abs(value) < 10 ** -decimals) return value.toExponential(2);
-  return value.toFixed(decimals);
+  return fixed(value, decimals);
 }
 
 /** A scale factor: 12 decimals near 1 (a ppb is 1e-9), else 12 significant digits. */
 export function scale(value: number): string {
   if (!Number.isFinite(value)) return String(value);
-  return Math.abs(value - 1) < 0.01 ? value.toFixed(12) : value.toPrecision(12);
+  return Math.abs(value - 1) < 0.01 ? fixed(value, 12) : value.toPrecision(12);
 }
 
 /** Parts per million, signed. */
 export function ppm(value: number): string {
   if (!Number.isFinite(value)) return String(value);
-  const text = Math.abs(value) >= 1e6 ? value.toExponential(4) : value.toFixed(4);
-  return value > 0 ? `+${text}` : text;
+  const text = Math.abs(value) >= 1e6 ? value.toExponential(4) : fixed(value, 4);
+  return value > 0 && text !== '0.0000' ? `+${text}` : text;
 }
 
 /** Arc-seconds, to 0.1 mas. */
 export function arcsec(value: number): string {
-  return Number.isFinite(value) ? value.toFixed(4) : String(value);
+  return Number.isFinite(value) ? fixed(value, 4) : String(value);
 }
 
 /** A unitless number of order one (quaternion, rotation matrix). */
 export function unit(value: number, decimals = 12): string {
-  return Number.isFinite(value) ? value.toFixed(decimals) : String(value);
+  return Number.isFinite(value) ? fixed(value, decimals) : String(value);
 }
 
 /** A value of any magnitude (eigenvalues, sums): 7 significant digits. */

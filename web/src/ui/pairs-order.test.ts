@@ -50,6 +50,11 @@ describe('worstPairs', () => {
     expect([...worstPairs(r, 3)]).toEqual([[1, 1]]);
   });
 
+  it('does not rank rounding noise below the floor', () => {
+    const r = residuals([3e-16, 2e-9, 1e-16], [1, 1, 1]);
+    expect([...worstPairs(r, 3, 1e-12)]).toEqual([[1, 1]]);
+  });
+
   it('agrees with a full sort on random data', () => {
     const values = Array.from({ length: 500 }, (_, i) => Math.abs(Math.sin(i * 12.9898) * 43758.5453) % 1);
     const used = values.map((_, i) => (i % 7 === 0 ? 0 : 1));

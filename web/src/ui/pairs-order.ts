@@ -85,14 +85,15 @@ function sortValues(
 
 /**
  * The `count` used pairs with the largest misclosure norms, worst first, as
- * a map from pair index to rank (1 = worst). Pairs with |e| = 0 are not ranked.
+ * a map from pair index to rank (1 = worst). Pairs with |e| ≤ `floor` (e.g.
+ * rounding noise on exact data) are not ranked.
  */
-export function worstPairs(residuals: Residuals, count: number): Map<number, number> {
+export function worstPairs(residuals: Residuals, count: number, floor = 0): Map<number, number> {
   const best: number[] = [];
   const norm = residuals.misclosureNorm;
   for (let i = 0; i < residuals.count; i += 1) {
     const value = norm[i] ?? 0;
-    if (residuals.used[i] !== 1 || !(value > 0)) continue;
+    if (residuals.used[i] !== 1 || !(value > floor)) continue;
     if (best.length < count || value > (norm[best[best.length - 1] ?? 0] ?? 0)) {
       let at = best.length;
       while (at > 0 && (norm[best[at - 1] ?? 0] ?? 0) < value) at -= 1;

@@ -139,7 +139,7 @@ export class PairsTable extends EventTarget {
         vNorm: r.sourceCorrectionNorm ?? norms(r.sourceCorrection),
         wNorm: r.targetCorrectionNorm ?? norms(r.targetCorrection),
       };
-      this.worst = worstPairs(r, this.worstCount);
+      this.worst = worstPairs(r, this.worstCount, noiseFloor(solution));
     }
     if (this.sort.key !== 'input' && this.sort.key !== 'id' && this.sort.key !== 'weight') {
       this.resortPending = true;
@@ -400,6 +400,15 @@ export class PairsTable extends EventTarget {
     this.select(index);
     this.dispatchEvent(new CustomEvent<{ index: number }>('select', { detail: { index } }));
   }
+}
+
+/**
+ * Misclosures below this are rounding, not misfit: a few units in the last
+ * place of the target coordinates (exact data must not get "worst" marks).
+ */
+function noiseFloor(solution: Solution | null): number {
+  const c = solution?.centroids.target ?? [0, 0, 0];
+  return 1e-13 * Math.max(1, Math.hypot(c[0], c[1], c[2]), Math.sqrt((solution?.S ?? 0) / Math.max(1, solution?.weight_sum ?? 1)));
 }
 
 function cellClass(col: Column): string {

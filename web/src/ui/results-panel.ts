@@ -183,8 +183,7 @@ export class ResultsPanel extends EventTarget {
     if (s.warnings.length > 0) {
       const list = h('ul', { class: 'rt-warnings', attrs: { 'aria-label': 'Warnings' } });
       for (const warning of s.warnings) {
-        const text = warning.likely_swap ? `${warning.message} (likely: ${warning.likely_swap})` : warning.message;
-        list.append(h('li', { text: `⚠ ${text}` }));
+        list.append(h('li', { text: `⚠ ${warning.message}` }));
       }
       children.push(list);
     }

@@ -12,6 +12,13 @@ import type { PlotPick, PlotShow } from '../plot/types';
 import { h } from '../ui/dom';
 import { parsePositive } from '../ui/format';
 
+/**
+ * The plot draws at most this many pairs; larger sets are thinned to every
+ * n-th pair (said under the plot), so that drawing stays quick even without
+ * a GPU. The table and the exports always hold every pair.
+ */
+export const PLOT_MAX_PAIRS = 100_000;
+
 const SHOWS: Array<{ value: PlotShow; label: string }> = [
   { value: 'both', label: 'both' },
   { value: 'predicted', label: 'transformed source' },
@@ -39,6 +46,9 @@ export class PlotPanel extends EventTarget {
   private settingsValue: PlotSettings = { show: 'both', exaggeration: null };
   private data: { pairs: PointPairs; solution: Solution } | null = null;
   private generation = 0;
+  /** Input index of each drawn pair when the set is thinned, else null. */
+  private drawn: Uint32Array | null = null;
+  private readonly thinNote: HTMLElement;
 
   constructor() {
     super();
@@ -71,6 +81,7 @@ export class PlotPanel extends EventTarget {
       shows.append(h('label', {}, input, ` ${label}`));
     }
     this.box = h('div', { class: 'app-plot-box', attrs: { 'data-role': 'plot' } });
+    this.thinNote = h('p', { class: 'app-hint', attrs: { 'data-role': 'plot-thinned' } });
     this.element = h(
       'section',
       { class: 'app-card app-plot', attrs: { 'aria-labelledby': 'plot-title' } },
@@ -84,6 +95,7 @@ export class PlotPanel extends EventTarget {
         shows,
       ),
       this.box,
+      this.thinNote,
       h('p', {
         class: 'app-hint',
         text: 'Drag to rotate, right-drag or shift-drag to pan, wheel or pinch to zoom; hover or tap a point for its id and residual. Excluded pairs are drawn hollow and grey.',
@@ -136,7 +148,9 @@ export class PlotPanel extends EventTarget {
     const plot = new ResidualPlot(this.box);
     plot.addEventListener('change', () => this.renderControls());
     plot.addEventListener('select', (event: CustomEvent<PlotPick | null>) => {
-      this.dispatchEvent(new CustomEvent<number | null>('select', { detail: event.detail?.index ?? null }));
+      const index = event.detail?.index;
+      const input = index === undefined ? null : this.drawn === null ? index : (this.drawn[index] ?? null);
+      this.dispatchEvent(new CustomEvent<number | null>('select', { detail: input }));
     });
     this.plotValue = plot;
     this.history.push(plot);
@@ -147,14 +161,32 @@ export class PlotPanel extends EventTarget {
   private draw(plot: ResidualPlot): void {
     const d = this.data;
     if (d === null || d.solution.residuals.count !== d.pairs.count) return;
-    plot.setData({
-      count: d.pairs.count,
-      ids: d.pairs.ids,
-      target: d.pairs.target,
-      predicted: d.solution.residuals.predicted,
-      misclosure: d.solution.residuals.misclosure,
-      used: d.solution.residuals.used,
-    });
+    const count = d.pairs.count;
+    const r = d.solution.residuals;
+    if (count <= PLOT_MAX_PAIRS) {
+      this.drawn = null;
+      this.thinNote.textContent = '';
+      plot.setData({ count, ids: d.pairs.ids, target: d.pairs.target, predicted: r.predicted, misclosure: r.misclosure, used: r.used });
+    } else {
+      const step = Math.ceil(count / PLOT_MAX_PAIRS);
+      const n = Math.ceil(count / step);
+      const drawn = new Uint32Array(n);
+      const pick3 = (from: Float64Array): Float64Array => {
+        const out = new Float64Array(3 * n);
+        for (let j = 0; j < n; j++) out.set(from.subarray(3 * j * step, 3 * j * step + 3), 3 * j);
+        return out;
+      };
+      const used = new Uint8Array(n);
+      const ids = new Array<string>(n);
+      for (let j = 0; j < n; j++) {
+        drawn[j] = j * step;
+        used[j] = r.used[j * step] ?? 0;
+        ids[j] = d.pairs.ids[j * step] ?? '';
+      }
+      this.drawn = drawn;
+      this.thinNote.textContent = `The plot shows every ${step}th pair: ${n.toLocaleString('en-US')} of ${count.toLocaleString('en-US')}. The table and the downloads have all of them.`;
+      plot.setData({ count: n, ids, target: pick3(d.pairs.target), predicted: pick3(r.predicted), misclosure: pick3(r.misclosure), used });
+    }
     this.renderControls();
   }
 

@@ -1,6 +1,9 @@
 //! Degenerate data and bad input: refused with an error naming the pair
 //! and field or the option, or solved with a warning, never a panic.
 
+// Tests unwrap: a failure is a panic with the error shown.
+#![allow(clippy::unwrap_used)]
+
 mod common;
 
 use common::{cloud, exact_pairs, geocentric_centre, noisy_pairs, random_similarity, Rng};

@@ -8,6 +8,9 @@
 //! The cases: geocentric coordinates (~6.4e6 m, 50 km spread, mm noise,
 //! `geocentric-mm`) and the Baden-Württemberg data set.
 
+// Tests unwrap: a failure is a panic with the error shown.
+#![allow(clippy::unwrap_used)]
+
 mod common;
 
 use common::read_pairs_csv;

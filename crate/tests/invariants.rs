@@ -7,6 +7,9 @@
 //! comparisons allow `TOL = 1e-10` relative (scale, Ω), in radians
 //! (rotation) and relative to `|b| + ρ·(|r̄| + spread)` (translation).
 
+// Tests unwrap: a failure is a panic with the error shown.
+#![allow(clippy::unwrap_used)]
+
 mod common;
 
 use common::{cloud, noisy_pairs, quaternion_distance, random_similarity, Rng};

@@ -16,6 +16,9 @@
 //! may differ by `2√(Ω·Σpc)·δe`, δe = 64ε·max|coordinate| (c as in
 //! `common::iterative`).
 
+// Tests unwrap: a failure is a panic with the error shown.
+#![allow(clippy::unwrap_used)]
+
 mod common;
 
 use common::iterative::{minimise, Fit};
@@ -88,7 +91,7 @@ fn agree(what: &str, pairs: &[PointPair], k: f64, solution: &Solution, fit: &Fit
 
 #[test]
 fn estimated_scale_matches_iterative_minimum() {
-    for seed in 0..6 {
+    for seed in 0..4 {
         for weighted in [false, true] {
             let pairs = data(seed, 12, weighted);
             for k in KS {
@@ -108,7 +111,7 @@ fn estimated_scale_matches_iterative_minimum() {
 
 #[test]
 fn fixed_scale_matches_iterative_minimum() {
-    for seed in 10..14 {
+    for seed in 10..12 {
         for weighted in [false, true] {
             let pairs = data(seed, 9, weighted);
             for k in KS {

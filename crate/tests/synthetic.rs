@@ -14,6 +14,9 @@
 //! `TOL = 64ε` ≈ 1.4e-14; absolute ones are scaled by their size (the
 //! translation by `|b| + ρ|r̄| + ρ·spread`, misclosures by `ρ·spread`).
 
+// Tests unwrap: a failure is a panic with the error shown.
+#![allow(clippy::unwrap_used)]
+
 mod common;
 
 use common::{

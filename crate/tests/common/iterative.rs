@@ -244,7 +244,7 @@ fn descend(problem: &Problem<'_>, mut state: State, spread: f64) -> Fit {
         };
         let candidate = problem.step(&state, &delta);
         let candidate_cost = problem.cost(&candidate);
-        if !(candidate_cost <= cost * (1.0 + NEWTON_SLACK)) {
+        if candidate_cost.is_nan() || candidate_cost > cost * (1.0 + NEWTON_SLACK) {
             converged = false; // a saddle or worse: not a minimum
             break;
         }

@@ -20,9 +20,10 @@ pub const SOLUTION_SCHEMA: &str = "rototrans.solution/1";
 ///     PointPair::new("2", [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]),
 ///     PointPair::new("3", [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]),
 /// ];
-/// let json = solution_json(&solve(&pairs, &Options::default().with_k(f64::INFINITY)).unwrap());
+/// let json = solution_json(&solve(&pairs, &Options::default().with_k(f64::INFINITY))?);
 /// assert_eq!(json["k"], "inf");
 /// assert_eq!(json["pairs"][1]["id"], "2");
+/// # Ok::<(), rototrans::SolveError>(())
 /// ```
 pub fn solution_json(solution: &Solution) -> Value {
     let mut document = summary_json(solution);
@@ -142,8 +143,9 @@ pub fn transform_json(t: &Transform) -> Value {
 /// # Examples
 /// ```
 /// let doc = serde_json::json!({"scale": 2.0, "quaternion": [1, 0, 0, 0], "translation": [1, 2, 3]});
-/// let t = rototrans::transform_from_json(&doc).unwrap();
+/// let t = rototrans::transform_from_json(&doc)?;
 /// assert_eq!(t.apply([1.0, 0.0, 0.0]), [3.0, 2.0, 3.0]);
+/// # Ok::<(), String>(())
 /// ```
 pub fn transform_from_json(doc: &Value) -> Result<Transform, String> {
     let number = |value: &Value, key: &str| {

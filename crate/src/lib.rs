@@ -18,9 +18,10 @@
 //!     PointPair::new("2", [1.0, 0.0, 0.0], [5.0, 1.0, 0.0]),
 //!     PointPair::new("3", [0.0, 1.0, 0.0], [4.0, 0.0, 0.0]),
 //! ];
-//! let solution = solve(&pairs, &Options::default()).unwrap();
+//! let solution = solve(&pairs, &Options::default())?;
 //! let s = solution.transform.apply([2.0, 0.0, 0.0]);
 //! assert!((s[1] - 2.0).abs() < 1e-12);
+//! # Ok::<(), rototrans::SolveError>(())
 //! ```
 
 mod angles;

@@ -8,8 +8,8 @@ use crate::mirror::mirror_warning;
 use crate::quaternion::{canonical, horn_matrix};
 use crate::residuals::omega_term;
 use crate::{
-    corrections, scale, Options, PairResidual, PointPair, ScaleRule, Solution, SolveError,
-    System, Transform, Warning, DEGENERATE_EIGEN_GAP, WEAK_EIGEN_GAP,
+    corrections, scale, Options, PairResidual, PointPair, ScaleRule, Solution, SolveError, System,
+    Transform, Warning, DEGENERATE_EIGEN_GAP, WEAK_EIGEN_GAP,
 };
 
 /// Solves for `s = b + ρBr` from the used pairs, least squares on the
@@ -24,9 +24,10 @@ use crate::{
 ///     PointPair::new("3", [0.0, 1.0, 0.0], [8.0, 0.0, 0.0]),
 ///     PointPair::new("4", [0.0, 0.0, 1.0], [10.0, 0.0, 2.0]),
 /// ];
-/// let solution = solve(&pairs, &Options::default()).unwrap();
+/// let solution = solve(&pairs, &Options::default())?;
 /// assert!((solution.transform.scale - 2.0).abs() < 1e-12);
 /// assert!(solution.sigma0 < 1e-12);
+/// # Ok::<(), rototrans::SolveError>(())
 /// ```
 pub fn solve(pairs: &[PointPair], options: &Options) -> Result<Solution, SolveError> {
     check_options(options)?;
@@ -44,15 +45,18 @@ pub fn solve(pairs: &[PointPair], options: &Options) -> Result<Solution, SolveEr
     let correlation = p / (sums.s * sums.r).sqrt();
     if !(p > 0.0 && correlation > DEGENERATE_EIGEN_GAP && eigen_gap > DEGENERATE_EIGEN_GAP) {
         return Err(SolveError::RotationUndetermined {
-            eigen_gap: if eigen_gap.is_finite() { eigen_gap } else { 0.0 },
+            eigen_gap: if eigen_gap.is_finite() {
+                eigen_gap
+            } else {
+                0.0
+            },
         });
     }
 
     let quaternion = canonical(vector);
     let rho = scale(options.scale, k, sums.s, sums.r, p);
     let mut transform = Transform::new(rho, quaternion, [0.0; 3]);
-    transform.translation =
-        sums.target_centroid - transform.rotation * sums.source_centroid * rho;
+    transform.translation = sums.target_centroid - transform.rotation * sums.source_centroid * rho;
 
     let mut omega = 0.0;
     let mut misclosure_sq = 0.0;
@@ -78,7 +82,11 @@ pub fn solve(pairs: &[PointPair], options: &Options) -> Result<Solution, SolveEr
         })
         .collect();
 
-    let parameters = if matches!(options.scale, ScaleRule::Fixed(_)) { 6 } else { 7 };
+    let parameters = if matches!(options.scale, ScaleRule::Fixed(_)) {
+        6
+    } else {
+        7
+    };
     let dof = 3 * sums.count - parameters;
     let mut warnings = Vec::new();
     if eigen_gap < WEAK_EIGEN_GAP {
@@ -101,7 +109,11 @@ pub fn solve(pairs: &[PointPair], options: &Options) -> Result<Solution, SolveEr
         omega,
         dof,
         sigma0: (omega / dof as f64).sqrt(),
-        sigma0_system: if k == 0.0 { System::Target } else { System::Source },
+        sigma0_system: if k == 0.0 {
+            System::Target
+        } else {
+            System::Source
+        },
         rms: (misclosure_sq / sums.count as f64).sqrt(),
         pairs: residuals,
         warnings,

@@ -63,18 +63,44 @@ pub fn horn_matrix(m: &Matrix3<f64>) -> Matrix4<f64> {
     )
 }
 
-/// `q` normalised, with the sign that makes `q0 > 0`, or, when `q0 = 0`
-/// (a rotation through 180°), the first non-zero component positive.
+/// Below this a quaternion component is rounding noise: a computed q0 of a
+/// half turn comes out as ±1e-17, not 0.
+const ZERO_COMPONENT: f64 = 4.0 * f64::EPSILON;
+
+/// `q` normalised, with the sign that makes `q0 > 0`, or, when `q0` is zero
+/// up to rounding (a rotation through 180°), the first non-zero component
+/// positive; such a q0 is reported as `|q0|`, so `q0 ≥ 0` always holds and
+/// the sign does not depend on rounding.
 pub(crate) fn canonical(q: Vector4<f64>) -> [f64; 4] {
     let q = q / q.norm();
     let sign = q
         .iter()
-        .find(|c| **c != 0.0)
+        .find(|c| c.abs() > ZERO_COMPONENT)
         .map_or(1.0, |c| c.signum());
-    [q[0] * sign, q[1] * sign, q[2] * sign, q[3] * sign]
+    [(q[0] * sign).abs(), q[1] * sign, q[2] * sign, q[3] * sign]
 }
 
 /// The conjugate `q̄`, the inverse rotation.
 pub(crate) fn conjugate(q: [f64; 4]) -> [f64; 4] {
     canonical(Vector4::new(q[0], -q[1], -q[2], -q[3]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_half_turn_keeps_its_sign_whatever_the_rounding_of_q0() {
+        for q0 in [1e-17, -1e-17, 0.0, -0.0] {
+            let q = canonical(Vector4::new(q0, -0.6, 0.0, -0.8));
+            assert!(q[0] >= 0.0 && q[0] < 1e-16, "q0 = {}", q[0]);
+            assert_eq!([q[1], q[2], q[3]], [0.6, 0.0, 0.8]);
+        }
+    }
+
+    #[test]
+    fn a_clear_q0_decides_the_sign() {
+        let q = canonical(Vector4::new(-0.5, 0.5, 0.5, 0.5));
+        assert_eq!(q, [0.5, -0.5, -0.5, -0.5]);
+    }
 }

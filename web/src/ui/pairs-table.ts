@@ -11,11 +11,13 @@
  * emits `select` with `{ index }`.
  */
 
-import type { PointPairs, Residuals, Solution } from '../lib/types';
+import type { PointPairs, Solution } from '../lib/types';
 import { h } from './dom';
 import * as fmt from './format';
 import { columns, startsDescending, type Column, type SortKey } from './pairs-columns';
-import { norms, sortOrder, worstPairs, identity, type Direction } from './pairs-order';
+import { createRow, fillRow, type RowRefs, type RowResiduals } from './pairs-row';
+import { identity, norms, sortOrder, worstPairs, type Direction } from './pairs-order';
+import { scrollTopFor, visibleWindow, type ListGeometry } from './virtual-window';
 
 /** Options of a {@link PairsTable}. */
 export interface PairsTableOptions {
@@ -30,17 +32,9 @@ export interface PairsTableOptions {
 /** What a `change` event reports. */
 export type PairsChange = { kind: 'weight'; index: number; value: number } | { kind: 'used'; index: number; value: boolean };
 
-/** Browsers cap element heights (Firefox near 1.8e7 px): beyond this the scrollbar is scaled. */
-const MAX_SCROLL_PX = 8_000_000;
 /** Rows rendered beyond the visible ones, below. */
 const OVERSCAN = 4;
 
-interface RowRefs {
-  tr: HTMLTableRowElement;
-  cells: HTMLTableCellElement[];
-  weight: HTMLInputElement | null;
-  used: HTMLInputElement | null;
-}
 
 /** A virtualised, sortable table of point pairs and their residuals. */
 export class PairsTable extends EventTarget {
@@ -57,7 +51,7 @@ export class PairsTable extends EventTarget {
   private readonly summary: HTMLElement;
   private readonly rows: RowRefs[] = [];
   private pairs: PointPairs | null = null;
-  private residuals: { residuals: Residuals; vNorm: Float64Array; wNorm: Float64Array } | null = null;
+  private residuals: RowResiduals | null = null;
   private order: Uint32Array = new Uint32Array(0);
   private sort: { key: SortKey; direction: Direction } = { key: 'input', direction: 'ascending' };
   private worst = new Map<number, number>();
@@ -171,12 +165,7 @@ export class PairsTable extends EventTarget {
   scrollToIndex(index: number): void {
     const position = this.order.indexOf(index);
     if (position < 0) return;
-    const view = this.viewRows();
-    const count = this.order.length;
-    const total = count * this.rowHeight;
-    const target = Math.max(0, position - Math.floor(view / 2));
-    this.scroller.scrollTop =
-      total <= MAX_SCROLL_PX ? target * this.rowHeight : (target / Math.max(1, count - view)) * (MAX_SCROLL_PX - view * this.rowHeight);
+    this.scroller.scrollTop = scrollTopFor(this.geometry(), position);
     this.render();
   }
 
@@ -218,9 +207,10 @@ export class PairsTable extends EventTarget {
     });
   }
 
-  private viewRows(): number {
+  private geometry(): ListGeometry {
     const height = this.scroller.clientHeight || 20 * this.rowHeight;
-    return Math.max(1, Math.ceil(height / this.rowHeight));
+    const viewRows = Math.max(1, Math.ceil(height / this.rowHeight));
+    return { count: this.pairs?.count ?? 0, rowHeight: this.rowHeight, viewRows, overscan: OVERSCAN };
   }
 
   private render(): void {
@@ -229,25 +219,10 @@ export class PairsTable extends EventTarget {
     for (const [key, th] of this.headers) th.setAttribute('aria-sort', key === this.sort.key && key !== 'input' ? this.sort.direction : 'none');
     this.tbody.parentElement?.setAttribute('aria-rowcount', String(count + 1));
     this.summary.textContent = this.summaryText();
-    const view = this.viewRows();
-    const wanted = Math.min(count, view + OVERSCAN);
-    const total = count * this.rowHeight;
-    const top = this.scroller.scrollTop;
-    let start: number;
-    let topPx: number;
-    if (total <= MAX_SCROLL_PX) {
-      start = Math.min(Math.floor(top / this.rowHeight), Math.max(0, count - wanted));
-      topPx = start * this.rowHeight;
-    } else {
-      const range = MAX_SCROLL_PX - view * this.rowHeight;
-      const fraction = Math.min(1, Math.max(0, top / range));
-      start = Math.round(fraction * (count - wanted));
-      topPx = Math.min(top, MAX_SCROLL_PX - wanted * this.rowHeight);
-    }
-    const height = Math.min(total, MAX_SCROLL_PX);
+    const { start, rows: wanted, topPx, bottomPx } = visibleWindow(this.geometry(), this.scroller.scrollTop);
     this.topSpacer.style.height = `${topPx}px`;
-    this.bottomSpacer.style.height = `${Math.max(0, height - topPx - wanted * this.rowHeight)}px`;
-    while (this.rows.length < wanted) this.rows.push(this.createRow());
+    this.bottomSpacer.style.height = `${bottomPx}px`;
+    while (this.rows.length < wanted) this.rows.push(createRow(this.cols));
     const bottomRow = this.bottomSpacer.parentElement as HTMLTableRowElement;
     for (let slot = 0; slot < this.rows.length; slot += 1) {
       const row = this.rows[slot];
@@ -257,7 +232,8 @@ export class PairsTable extends EventTarget {
         continue;
       }
       const position = start + slot;
-      this.fillRow(row, this.order[position] ?? 0, position);
+      const index = this.order[position] ?? 0;
+      fillRow(row, this.cols, { pairs, residuals: this.residuals, rank: this.worst.get(index), selected: this.selected === index }, index, position);
       // Rows in the DOM are always slots 0…m−1 in order: new ones go last.
       if (row.tr.parentElement !== this.tbody) this.tbody.insertBefore(row.tr, bottomRow);
     }
@@ -271,94 +247,6 @@ export class PairsTable extends EventTarget {
     const sorted = this.sort.key === 'input' ? '' : `; sorted by ${this.cols.find((c) => c.sort === this.sort.key)?.label ?? this.sort.key}, ${this.sort.direction}`;
     const stale = this.resortPending ? ' (order from before the last solve)' : '';
     return `${pairs.count} pairs, ${used} used${sorted}${stale}`;
-  }
-
-  private createRow(): RowRefs {
-    const tr = h('tr');
-    const refs: RowRefs = { tr, cells: [], weight: null, used: null };
-    for (const col of this.cols) {
-      const td = h('td', { class: cellClass(col) });
-      if (col.kind === 'weight') {
-        refs.weight = h('input', { attrs: { type: 'text', inputmode: 'decimal', spellcheck: 'false', autocomplete: 'off' } });
-        td.append(refs.weight);
-      } else if (col.kind === 'used') {
-        refs.used = h('input', { attrs: { type: 'checkbox' } });
-        td.append(refs.used);
-      }
-      if (col.kind === 'flag') td.classList.add('rt-flag');
-      refs.cells.push(td);
-      tr.append(td);
-    }
-    return refs;
-  }
-
-  private fillRow(row: RowRefs, index: number, position: number): void {
-    const pairs = this.pairs;
-    if (pairs === null) return;
-    const id = pairs.ids[index] ?? '';
-    const used = pairs.used[index] === 1;
-    const rank = this.worst.get(index);
-    const r = this.residuals;
-    row.tr.dataset['index'] = String(index);
-    row.tr.setAttribute('aria-rowindex', String(position + 2));
-    row.tr.classList.toggle('rt-excluded', !used);
-    row.tr.classList.toggle('rt-worst', rank !== undefined);
-    row.tr.classList.toggle('rt-selected', this.selected === index);
-    this.cols.forEach((col, c) => {
-      const td = row.cells[c];
-      if (td === undefined) return;
-      switch (col.kind) {
-        case 'index':
-          td.textContent = String(index + 1);
-          break;
-        case 'id':
-          td.textContent = id;
-          td.title = id;
-          break;
-        case 'coordinate': {
-          const axis = col.axis ?? 0;
-          const value = axis < 3 ? pairs.source[3 * index + axis] : pairs.target[3 * index + axis - 3];
-          td.textContent = value === undefined ? '' : fmt.length(value, 3);
-          break;
-        }
-        case 'weight': {
-          const input = row.weight;
-          if (input === null) break;
-          input.setAttribute('aria-label', `weight of pair ${id}`);
-          if (input !== activeIn(td)) {
-            input.value = String(pairs.weights[index] ?? 1);
-            input.removeAttribute('aria-invalid');
-          }
-          break;
-        }
-        case 'used': {
-          const input = row.used;
-          if (input === null) break;
-          input.setAttribute('aria-label', `use pair ${id}`);
-          input.checked = used;
-          break;
-        }
-        case 'residual':
-          td.textContent = r === null ? '' : fmt.length(this.residualValue(col, index, r));
-          break;
-        case 'flag':
-          td.textContent = rank !== undefined ? `▲ worst ${rank}` : used ? '' : 'excluded';
-          break;
-      }
-    });
-  }
-
-  private residualValue(col: Column, index: number, r: { residuals: Residuals; vNorm: Float64Array; wNorm: Float64Array }): number {
-    switch (col.sort) {
-      case 'e':
-        return r.residuals.misclosureNorm[index] ?? NaN;
-      case 'v':
-        return r.vNorm[index] ?? NaN;
-      case 'w':
-        return r.wNorm[index] ?? NaN;
-      default:
-        return r.residuals.misclosure[3 * index + (col.axis ?? 0)] ?? NaN;
-    }
   }
 
   private indexOf(event: Event): number | null {
@@ -409,15 +297,4 @@ export class PairsTable extends EventTarget {
 function noiseFloor(solution: Solution | null): number {
   const c = solution?.centroids.target ?? [0, 0, 0];
   return 1e-13 * Math.max(1, Math.hypot(c[0], c[1], c[2]), Math.sqrt((solution?.S ?? 0) / Math.max(1, solution?.weight_sum ?? 1)));
-}
-
-function cellClass(col: Column): string {
-  if (col.kind === 'id') return 'rt-text rt-id';
-  if (col.kind === 'flag') return 'rt-text';
-  return col.kind === 'weight' || col.kind === 'used' ? '' : 'rt-num';
-}
-
-function activeIn(td: HTMLElement): Element | null {
-  const root = td.getRootNode() as Document | ShadowRoot;
-  return root.activeElement ?? null;
 }

@@ -85,7 +85,7 @@ export const PANEL_CSS = `
 .rt-pairs tr.rt-worst td { font-weight: 700; background: var(--rototrans-worst, #fff1e5); }
 .rt-pairs tr.rt-selected td { box-shadow: inset 0 2px 0 var(--rototrans-accent, #0969da), inset 0 -2px 0 var(--rototrans-accent, #0969da); }
 .rt-pairs td input[type="text"] { width: 5em; text-align: right; padding: 0 0.2em; }
-.rt-pairs .rt-flag { text-align: left; }
+.rt-pairs td.rt-flag { text-align: left; }
 .rt-pairs-bar { display: flex; gap: 0.8em; align-items: baseline; flex-wrap: wrap; margin-bottom: 0.3em; }
 `;
 

@@ -93,7 +93,8 @@ export class RototransSolverElement extends HTMLElement {
   }
 
   set options(value: SolveOptions) {
-    this.#options = { ...this.#options, ...value };
+    const given = Object.entries(value).filter(([, v]) => v !== undefined);
+    this.#options = { ...this.#options, ...(Object.fromEntries(given) as SolveOptions) };
     if (this.#controls) this.#controls.value = this.#options;
     this.#reflect();
     this.#scheduleSolve();

@@ -122,7 +122,15 @@ async function run(request: Request): Promise<void> {
 
 /** Caches a copy of freshly parsed geometry; the original goes to the page. */
 function keep(pairs: PointPairs): number {
-  return hold({ ...pairs, ids: pairs.ids.slice(), source: pairs.source.slice(), target: pairs.target.slice() });
+  // Weights and `used` come with every solve; the originals are transferred away.
+  return hold({
+    ...pairs,
+    ids: pairs.ids.slice(),
+    source: pairs.source.slice(),
+    target: pairs.target.slice(),
+    weights: new Float64Array(0),
+    used: new Uint8Array(0),
+  });
 }
 
 /** Holds a point set under a new number, forgetting the oldest beyond {@link KEEP_GEOMETRIES}. */

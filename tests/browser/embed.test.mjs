@@ -40,7 +40,7 @@ function embedSite() {
   const dir = mkdtempSync(path.join(tmpdir(), 'rototrans-embed-'));
   placeWidget(path.join(dir, 'widget'));
   mkdirSync(path.join(dir, 'examples'));
-  cpSync(path.join(ROOT, 'web', 'examples', 'embed.html'), path.join(dir, 'examples', 'embed.html'));
+  for (const file of ['embed.html', 'embed.css']) cpSync(path.join(ROOT, 'web', 'examples', file), path.join(dir, 'examples', file));
   cpSync(
     path.join(ROOT, 'web', 'public', 'examples', 'baden-wuerttemberg-7.csv'),
     path.join(dir, 'examples', 'baden-wuerttemberg-7.csv'),
@@ -345,3 +345,20 @@ test('removing an element terminates its worker and disposes its plot; the other
   await app.screenshot(page, 'embed-after-remove');
   assert.deepEqual(errors, []);
 });
+
+test('the copy of the example in the app build (dist/examples/) works next to dist/widget/', async (t) => {
+  if (!existsSync(path.join(DIST, 'examples', 'embed.html')) || !existsSync(path.join(DIST, 'widget', 'rototrans-solver.js'))) {
+    t.skip('dist/ has no built example page or widget (npm run build)');
+    return;
+  }
+  const built = await startApp();
+  try {
+    const { page: p, errors: problems } = await built.open('/examples/embed.html');
+    await waitSolved(p, ['first', 'second']);
+    await p.waitForFunction(() => document.getElementById('direct')?.textContent?.includes('7 pairs'));
+    assert.deepEqual(problems, [], 'no CSP violation or failed load after the app build processed the page');
+  } finally {
+    await built.close();
+  }
+});
+

@@ -66,7 +66,14 @@ before(async () => {
   writeFileSync(path.join(dir, 'bw.csv'), BW);
   writeFileSync(path.join(dir, 'mirror.csv'), mirrored());
   writeFileSync(path.join(dir, 'index.html'), PAGE);
-  writeFileSync(path.join(dir, 'page.css'), 'section, td, th { color: rgb(255, 0, 0) !important; }\n');
+  writeFileSync(
+    path.join(dir, 'page.css'),
+    [
+      'section, td, th { color: rgb(255, 0, 0) !important; }',
+      '#main { --rototrans-accent: rgb(0, 128, 0); }',
+      '#main::part(results) { border-color: rgb(1, 2, 3); }',
+    ].join('\n'),
+  );
   app = await startApp({ root: dir, viewport: { width: 1280, height: 900 } });
   const context = await app.browser.newContext({ viewport: { width: 1280, height: 900 } });
   await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(app.url).origin });
@@ -134,6 +141,19 @@ test('each mode shows its panels, and the mode can change at run time', async ()
   assert.equal(styles.pageTh, 'rgb(255, 0, 0)', 'the page stylesheet applies to the page');
   assert.notEqual(styles.shadowTh, 'rgb(255, 0, 0)', 'but not inside the element');
   assert.equal(styles.outsideBorder, 'none', 'the panel classes style nothing outside the element');
+  // Theming goes through the documented custom properties and parts.
+  const themed = await page.evaluate(() => {
+    const root = document.getElementById('main').shadowRoot;
+    const pressed = root.querySelector('[part="controls"] button[aria-pressed="true"]');
+    return {
+      accent: pressed ? getComputedStyle(pressed).backgroundColor : null,
+      border: getComputedStyle(root.querySelector('[part="results"]')).borderTopColor,
+      otherBorder: getComputedStyle(document.getElementById('compact').shadowRoot.querySelector('[part="results"]')).borderTopColor,
+    };
+  });
+  assert.equal(themed.accent, 'rgb(0, 128, 0)', '--rototrans-accent');
+  assert.equal(themed.border, 'rgb(1, 2, 3)', '::part(results)');
+  assert.notEqual(themed.otherBorder, 'rgb(1, 2, 3)');
   await page.locator('#plot').scrollIntoViewIfNeeded();
   await app.screenshot(page, 'widget-panels-modes');
 });

@@ -23,7 +23,7 @@ import { InputPanel } from './input-panel';
 import { inputName, inputSize, isLarge, type InputState } from './input-state';
 import { PlotPanel, type PlotSettings } from './plot-panel';
 import { renderPrintReport } from './print-report';
-import { byId, setStatus, setSummaryStale, showProgress, showSummary } from './status';
+import { byId, count, setStatus, setSummaryStale, showProgress, showSummary } from './status';
 import { clearSaved, loadSaved, save, saveNote, type PairEdits } from './storage';
 import { TransformPanel } from './transform-panel';
 
@@ -203,7 +203,7 @@ class App {
       setSummaryStale(false);
       renderPrintReport(byId('print-report'), solution, this.dataset);
       const warnings = solution.warnings.map((w) => `  ⚠ Warning: ${w.message}`).join('');
-      setStatus('solved', `Solved: ${solution.used} of ${pairs.count} pairs used, ${solution.dof} degrees of freedom.${warnings}`);
+      setStatus('solved', `Solved: ${count(solution.used)} of ${count(pairs.count)} pairs used, ${count(solution.dof)} degrees of freedom.${warnings}`);
       this.endProgress();
       const fresh = this.freshData;
       this.freshData = false;

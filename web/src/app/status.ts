@@ -43,7 +43,7 @@ export function showSummary(dataset: string, solution: Solution): void {
   show('scale_ppm', `${solution.scale_ppm >= 0 ? '+' : ''}${solution.scale_ppm.toFixed(4)} ppm`, String(solution.scale_ppm));
   show('translation', solution.translation.map((b) => b.toFixed(4)).join(', '), JSON.stringify(solution.translation));
   show('sigma0', `${solution.sigma0.toFixed(4)} (${units} units)`, String(solution.sigma0));
-  show('used', `${solution.used} of ${solution.residuals.count}, ${solution.dof} degrees of freedom`, String(solution.used));
+  show('used', `${count(solution.used)} of ${count(solution.residuals.count)}, ${count(solution.dof)} degrees of freedom`, String(solution.used));
   byId('solution').hidden = false;
 }
 
@@ -79,4 +79,9 @@ export function showProgress(progress: Progress | { phase: 'reading'; done: numb
   }
   const words = progress.phase === 'reading' ? 'Reading the file' : PHASES[progress.phase];
   text.textContent = `${words}${detail ? ` ${detail}` : ''} …`;
+}
+
+/** A count with thousands separators: 1,000,000. */
+export function count(n: number): string {
+  return n.toLocaleString('en-US');
 }

@@ -3,8 +3,10 @@
  * Smith, matplotlib), as 9 sRGB stops with linear interpolation between
  * them. Lightness rises monotonically, so magnitude reads in grey scale too.
  *
- * The darkest eighth is left out: on the plot's dark background it would
- * vanish. `COLORMAP_START` is where the used range begins.
+ * The darkest 30 % is left out: on the plot's dark background thin purple
+ * and blue lines vanish (seen on the example data, whose residuals sit in
+ * the lower half of the range). `COLORMAP_START` is where the used range
+ * begins; the rest still rises monotonically in lightness.
  */
 
 /** sRGB stops of viridis at t = 0, 1/8, …, 1 (0–255). */
@@ -21,7 +23,7 @@ const VIRIDIS: ReadonlyArray<readonly [number, number, number]> = [
 ];
 
 /** Fraction of viridis skipped at the dark end. */
-export const COLORMAP_START = 0.125;
+export const COLORMAP_START = 0.3;
 
 /** Grey for excluded pairs (together with hollow markers and dashes). */
 export const EXCLUDED_RGB: readonly [number, number, number] = [0.62, 0.62, 0.62];

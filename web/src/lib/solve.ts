@@ -45,9 +45,10 @@ export function solve(pairs: PointPairs, options: SolveOptions = {}): Solution {
     const summary = JSON.parse(output.summary()) as Omit<Solution, 'residuals'>;
     const residuals: Residuals = {
       count: pairs.count,
-      ids: Array.from(pairs.ids, String),
-      used: Uint8Array.from(pairs.used),
-      weights: Float64Array.from(pairs.weights),
+      // Copies, so that the solution shares no buffer with the input.
+      ids: pairs.ids.slice(),
+      used: pairs.used.slice(),
+      weights: pairs.weights.slice(),
       predicted: output.take_predicted(),
       misclosure: output.take_misclosure(),
       misclosureNorm: output.take_misclosure_norm(),

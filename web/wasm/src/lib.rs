@@ -14,6 +14,7 @@ mod apply;
 mod error;
 mod ids;
 mod parse;
+mod reserve;
 mod solve;
 
 pub use apply::apply;

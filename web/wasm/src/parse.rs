@@ -3,6 +3,7 @@
 
 use crate::error::{Error, Fault};
 use crate::ids::join_ids;
+use crate::reserve::{parse_peak, reserve};
 use rototrans::parse::{self, ParseError, ParsedPairs, Table};
 use serde_json::json;
 use wasm_bindgen::prelude::*;
@@ -97,12 +98,14 @@ impl ParsedPointsOutput {
 /// Point pairs from one table of text.
 #[wasm_bindgen]
 pub fn parse_pairs(text: &str) -> Result<ParsedPairsOutput, JsValue> {
+    reserve(parse_peak(text.len()));
     pairs_output(parse::parse_pairs(text).map_err(|e| parse_error(&e))?).map_err(Fault::into_js)
 }
 
 /// Point pairs from a source and a target table, matched by id.
 #[wasm_bindgen]
 pub fn parse_two_tables(source: &str, target: &str) -> Result<ParsedPairsOutput, JsValue> {
+    reserve(parse_peak(source.len() + target.len()));
     pairs_output(parse::parse_two_tables(source, target).map_err(|e| parse_error(&e))?)
         .map_err(Fault::into_js)
 }
@@ -110,6 +113,7 @@ pub fn parse_two_tables(source: &str, target: &str) -> Result<ParsedPairsOutput,
 /// Points to transform from text.
 #[wasm_bindgen]
 pub fn parse_points(text: &str) -> Result<ParsedPointsOutput, JsValue> {
+    reserve(parse_peak(text.len()));
     let points = parse::parse_points(text).map_err(|e| parse_error(&e))?;
     Ok(ParsedPointsOutput {
         ids: join_ids(points.iter().map(|p| p.id.as_str())).map_err(Fault::into_js)?,

@@ -3,6 +3,7 @@
 
 use crate::error::{option_error, solve_error, Fault};
 use crate::ids::split_ids;
+use crate::reserve::{reserve, solve_peak};
 use rototrans::{summary_json, Options, PointPair, ScaleRule, Solution};
 use wasm_bindgen::prelude::*;
 
@@ -79,6 +80,7 @@ pub fn solve(
     scale: &str,
     fixed_scale: f64,
 ) -> Result<SolveOutput, JsValue> {
+    reserve(solve_peak(weights.len()));
     let rule = scale_rule(scale, fixed_scale)
         .map_err(|message| option_error("bad-scale-rule", "scale", &message))?;
     let options = Options::default().with_k(k).with_scale(rule);

@@ -132,15 +132,25 @@ export interface Solution extends Transform {
 
 /** One pair of the solution document (`pairs[i]` of `rototrans solve --json`). */
 export interface PairDocument {
+  /** The pair's id. */
   id: string;
+  /** Whether the pair took part in the fit (false: a check pair). */
   used: boolean;
+  /** The pair's weight p. */
   weight: number;
+  /** b + ρBr. */
   predicted: Vec3;
+  /** e = s − b − ρBr (target units). */
   misclosure: Vec3;
+  /** |e|. */
   misclosure_norm: number;
+  /** v, added to the source point. */
   source_correction: Vec3;
+  /** |v|. */
   source_correction_norm: number;
+  /** w, added to the target point. */
   target_correction: Vec3;
+  /** |w|. */
   target_correction_norm: number;
 }
 

@@ -2,7 +2,7 @@
 //! the command line writes, the browser exports and `apply` reads back.
 //! The README documents every key.
 
-use crate::{AngleConvention, PairResidual, ScaleRule, Solution, Transform, Warning};
+use crate::{AngleConvention, PairResidual, PointPair, ScaleRule, Solution, Transform, Warning};
 use nalgebra::{Matrix3, Vector3};
 use serde_json::{json, Value};
 use std::io::{self, Write};
@@ -10,7 +10,8 @@ use std::io::{self, Write};
 /// The schema name written in every solution file.
 pub const SOLUTION_SCHEMA: &str = "rototrans.solution/1";
 
-/// The solution in the stable JSON schema.
+/// The solution of `pairs` in the stable JSON schema (the ids come from
+/// `pairs`, the solution's input, in the same order).
 ///
 /// # Examples
 /// ```
@@ -20,14 +21,18 @@ pub const SOLUTION_SCHEMA: &str = "rototrans.solution/1";
 ///     PointPair::new("2", [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]),
 ///     PointPair::new("3", [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]),
 /// ];
-/// let json = solution_json(&solve(&pairs, &Options::default().with_k(f64::INFINITY))?);
+/// let json = solution_json(&solve(&pairs, &Options::default().with_k(f64::INFINITY))?, &pairs);
 /// assert_eq!(json["k"], "inf");
 /// assert_eq!(json["pairs"][1]["id"], "2");
 /// # Ok::<(), rototrans::SolveError>(())
 /// ```
-pub fn solution_json(solution: &Solution) -> Value {
+pub fn solution_json(solution: &Solution, pairs: &[PointPair]) -> Value {
     let mut document = summary_json(solution);
-    document["pairs"] = solution.pairs.iter().map(pair_json).collect();
+    document["pairs"] = pairs
+        .iter()
+        .zip(&solution.pairs)
+        .map(|(pair, fit)| pair_json(&pair.id, fit))
+        .collect();
     document
 }
 
@@ -75,10 +80,10 @@ pub fn summary_json(solution: &Solution) -> Value {
     })
 }
 
-/// One entry of the document's `pairs`.
-pub fn pair_json(pair: &PairResidual) -> Value {
+/// One entry of the document's `pairs`: the fit at the pair named `id`.
+pub fn pair_json(id: &str, pair: &PairResidual) -> Value {
     json!({
-        "id": pair.id,
+        "id": id,
         "used": pair.used,
         "weight": pair.weight,
         "predicted": vector(&pair.predicted),
@@ -91,7 +96,7 @@ pub fn pair_json(pair: &PairResidual) -> Value {
     })
 }
 
-/// Writes the solution document to `out`, indented, one pair per line, and
+/// Writes the solution document of `pairs` to `out`, indented, one pair per line, and
 /// without ever holding the whole document in memory (1e6 pairs stream).
 /// It parses to the same value as [`solution_json`].
 ///
@@ -105,19 +110,23 @@ pub fn pair_json(pair: &PairResidual) -> Value {
 /// ];
 /// let solution = solve(&pairs, &Options::default())?;
 /// let mut text = Vec::new();
-/// write_solution_json(&solution, &mut text)?;
+/// write_solution_json(&solution, &pairs, &mut text)?;
 /// let parsed: serde_json::Value = serde_json::from_slice(&text)?;
-/// assert_eq!(parsed, solution_json(&solution));
+/// assert_eq!(parsed, solution_json(&solution, &pairs));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn write_solution_json(solution: &Solution, out: &mut dyn Write) -> io::Result<()> {
+pub fn write_solution_json(
+    solution: &Solution,
+    pairs: &[PointPair],
+    out: &mut dyn Write,
+) -> io::Result<()> {
     let summary = serde_json::to_string_pretty(&summary_json(solution))?;
     let head = summary.strip_suffix('}').unwrap_or(&summary).trim_end();
     write!(out, "{head},\n  \"pairs\": [")?;
-    for (index, pair) in solution.pairs.iter().enumerate() {
+    for (index, (pair, fit)) in pairs.iter().zip(&solution.pairs).enumerate() {
         let separator = if index == 0 { "" } else { "," };
         write!(out, "{separator}\n    ")?;
-        serde_json::to_writer(&mut *out, &pair_json(pair))?;
+        serde_json::to_writer(&mut *out, &pair_json(&pair.id, fit))?;
     }
     let close = if solution.pairs.is_empty() {
         ""

@@ -23,13 +23,13 @@ impl System {
     }
 }
 
-/// The fit at one pair. For excluded pairs the misclosure is a check
-/// residual: how well the solution predicts the pair; their corrections are
-/// those that would make them fit, split by k as for used pairs.
-#[derive(Debug, Clone, PartialEq)]
+/// The fit at one pair: `solution.pairs[i]` belongs to input pair `i` (it
+/// holds no copy of the id, so a solve allocates nothing per pair but this
+/// one vector). For excluded pairs the misclosure is a check residual: how
+/// well the solution predicts the pair; their corrections are those that
+/// would make them fit, split by k as for used pairs.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PairResidual {
-    /// The pair's id.
-    pub id: String,
     /// Whether the pair took part in the fit.
     pub used: bool,
     /// The pair's weight.
@@ -79,7 +79,7 @@ pub struct Solution {
     pub sigma0_system: System,
     /// Root mean square of the misclosure norms of the used pairs (target units).
     pub rms: f64,
-    /// One entry per input pair, in input order.
+    /// One entry per input pair, in input order (`pairs[i]` is input pair i).
     pub pairs: Vec<PairResidual>,
     /// What the solve noticed but did not refuse.
     pub warnings: Vec<Warning>,

@@ -71,7 +71,6 @@ pub fn solve(pairs: &[PointPair], options: &Options) -> Result<Solution, SolveEr
                 misclosure_sq += e.norm_squared();
             }
             PairResidual {
-                id: pair.id.clone(),
                 used: pair.used,
                 weight: pair.weight,
                 predicted: pair.target - e,

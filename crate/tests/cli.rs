@@ -85,7 +85,7 @@ fn in_process(file: &str, options: Options, exclude: &[&str]) -> Value {
     for pair in &mut pairs {
         pair.used = !exclude.contains(&pair.id.as_str());
     }
-    solution_json(&solve(&pairs, &options).expect("fixture solves"))
+    solution_json(&solve(&pairs, &options).expect("fixture solves"), &pairs)
 }
 
 /// The output parses to the in-process document, every number exactly

@@ -142,7 +142,7 @@ fn check_folder(name: &str) -> usize {
         }
         let solution =
             solve(&pairs, &options).unwrap_or_else(|e| panic!("{name}/{case_name}: {e}"));
-        let actual = solution_json(&solution);
+        let actual = solution_json(&solution, &pairs);
         let expected = read_json(&folder.join(format!("expected-{case_name}.json")));
         let mut out = Vec::new();
         differences(&actual, &expected, "", "", &tolerances, &mut out);

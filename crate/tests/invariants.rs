@@ -189,9 +189,10 @@ proptest! {
         let b = solved(&shuffled, k, ScaleRule::Estimated);
         same(&b.transform, &a.transform, "shuffled");
         close(b.omega, a.omega, "Ω");
-        for pair in &b.pairs {
-            let twin = a.pairs.iter().find(|p| p.id == pair.id).unwrap();
-            assert!((pair.misclosure - twin.misclosure).norm() < TOL * 1e3, "{}", pair.id);
+        for (input, pair) in shuffled.iter().zip(&b.pairs) {
+            let index = pairs.iter().position(|p| p.id == input.id).unwrap();
+            let twin = &a.pairs[index];
+            assert!((pair.misclosure - twin.misclosure).norm() < TOL * 1e3, "{}", input.id);
         }
     }
 

@@ -194,9 +194,9 @@ fn pairs(
         headers.push((name, Align::Right));
     }
     let mut table = Columns::new(&headers);
-    for pair in &solution.pairs {
+    for (input, pair) in context.pairs.iter().zip(&solution.pairs) {
         let mut cells = vec![
-            pair.id.clone(),
+            input.id.clone(),
             if pair.used { "yes" } else { "check" }.to_string(),
         ];
         if context.has_weights {

@@ -26,7 +26,7 @@ pub fn run_solve(
         .map_err(|e| solve_error(&e, &parsed.lines, &args.input, &input_name))?;
     if args.json {
         write_streamed(args.output.as_deref(), stdout, |out| {
-            write_solution_json(&solution, out)
+            write_solution_json(&solution, &pairs, out)
         })?;
     } else {
         let context = Context {

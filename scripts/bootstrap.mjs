@@ -59,7 +59,7 @@ async function step(name, probe, install) {
   await install();
   const after = probe();
   if (!after) throw new Error(`bootstrap: ${name}: still missing after the install`);
-  console.log(`bootstrap: ${name}: installed ${after} (${seconds(start)})`);
+  console.log(`bootstrap: ${name}: installed: ${after} (${seconds(start)})`);
   return true;
 }
 
@@ -121,7 +121,7 @@ function npmPackagesCurrent() {
   const lock = path.join(ROOT, 'package-lock.json');
   const installed = path.join(ROOT, 'node_modules', '.package-lock.json');
   if (!existsSync(installed)) return null;
-  return statSync(installed).mtimeMs >= statSync(lock).mtimeMs ? 'node_modules matches package-lock.json' : null;
+  return statSync(installed).mtimeMs >= statSync(lock).mtimeMs ? 'node_modules in step with package-lock.json' : null;
 }
 
 function npmPackages() {

@@ -1,0 +1,45 @@
+// Compiled with `strict` inside a fresh project that installed the packed
+// tarball: the declarations resolve through the package's `exports`, and
+// they are precise. Every `@ts-expect-error` below must meet an error, so
+// lax types (`any`) fail the compile as surely as missing ones.
+
+import { apply, init, parse, ParseError, solve, type PointPairs, type Solution, type SolveErrorCode } from 'rototrans';
+// @ts-expect-error the wasm-bindgen loader is not part of the package
+import { initSync } from 'rototrans';
+// @ts-expect-error nor are its raw result objects
+import type { SolveOutput } from 'rototrans';
+
+await init();
+const pairs: PointPairs = parse('id,x,y,z,X,Y,Z\n');
+const solution: Solution = solve(pairs, { k: 1, scale: 'estimated' });
+
+const scale: number = solution.scale;
+const k: number | 'inf' = solution.k;
+const misclosures: Float64Array = solution.residuals.misclosureNorm;
+const images: Float64Array = apply(solution.inverse, [[1, 2, 3]], { inverse: false });
+
+// @ts-expect-error scale is a number
+const scaleText: string = solution.scale;
+// @ts-expect-error k may be 'inf'
+const kNumber: number = solution.k;
+// @ts-expect-error the scale rule is one of three words
+solve(pairs, { scale: 'free' });
+
+const code: SolveErrorCode = 'too-few-pairs';
+// @ts-expect-error not a solve error code
+const badCode: SolveErrorCode = 'oops';
+
+try {
+  parse('x');
+} catch (error) {
+  if (error instanceof ParseError) {
+    const where: [number, number] = [error.line, error.column];
+    // @ts-expect-error line is a number
+    const line: string = error.line;
+    void where;
+    void line;
+  }
+}
+
+void [scale, k, misclosures, images, scaleText, kNumber, code, badCode, initSync];
+export type { SolveOutput };

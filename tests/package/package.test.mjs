@@ -1,0 +1,149 @@
+// The npm package from the outside: build it (scripts/build-package.mjs),
+// `npm pack` it, install the tarball into a fresh project with no access
+// to this repository's sources or node_modules, and use it there as a user
+// would: `import … from 'rototrans'` in Node 20 (consumer/check.mjs), a
+// strict type check of consumer/types.mts with this repository's tsc
+// (both Node's and a bundler's module resolution), and a plain page that
+// imports ./node_modules/rototrans/index.js in Chromium.
+//
+//     node --test tests/package/
+
+import assert from 'node:assert/strict';
+import { execFile } from 'node:child_process';
+import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { after, before, describe, it } from 'node:test';
+import { fileURLToPath } from 'node:url';
+import { promisify } from 'node:util';
+import { gzipSync } from 'node:zlib';
+import { launchChromium, serveStatic } from '../browser/harness.mjs';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+const HERE = path.join(ROOT, 'tests', 'package', 'consumer');
+const GOLDEN = path.join(ROOT, 'tests', 'golden');
+const PACKAGE_DIR = path.join(ROOT, 'dist', 'package');
+const TSC = path.join(ROOT, 'node_modules', '.bin', 'tsc');
+const run = promisify(execFile);
+
+/** What the tarball must hold, and nothing else. */
+const SHIPPED = ['README.md', 'index.js', 'package.json', 'rototrans_wasm_bg.wasm'];
+
+let work;
+let project;
+let packed;
+
+/** Runs a command; on failure the error carries its stdout and stderr. */
+async function sh(command, args, cwd) {
+  try {
+    return await run(command, args, { cwd, maxBuffer: 16 << 20 });
+  } catch (error) {
+    throw new Error(`${command} ${args.join(' ')} (in ${cwd}) failed:\n${error.stdout ?? ''}\n${error.stderr ?? error.message}`);
+  }
+}
+
+before(async () => {
+  await sh(process.execPath, [path.join(ROOT, 'scripts', 'build-package.mjs')], ROOT);
+  work = mkdtempSync(path.join(tmpdir(), 'rototrans-package-'));
+  const { stdout } = await sh('npm', ['pack', '--json', '--pack-destination', work], PACKAGE_DIR);
+  [packed] = JSON.parse(stdout);
+  project = path.join(work, 'project');
+  mkdirSync(path.join(project, 'data'), { recursive: true });
+  writeFileSync(path.join(project, 'package.json'), `${JSON.stringify({ name: 'consumer', private: true, type: 'module' }, null, 2)}\n`);
+  await sh('npm', ['install', '--offline', '--no-audit', '--no-fund', path.join(work, packed.filename)], project);
+  for (const name of ['check.mjs', 'types.mts', 'index.html']) copyFileSync(path.join(HERE, name), path.join(project, name));
+  const bw = path.join(GOLDEN, 'baden-wuerttemberg-7');
+  for (const name of ['input.csv', 'expected-k1.json', 'expected-kinf.json']) copyFileSync(path.join(bw, name), path.join(project, 'data', name));
+  copyFileSync(path.join(GOLDEN, 'tolerances.json'), path.join(project, 'data', 'tolerances.json'));
+});
+
+after(() => {
+  if (work) rmSync(work, { recursive: true, force: true });
+});
+
+describe('the npm package', () => {
+  it('packs the module, its .wasm, the declarations and nothing of the binding', () => {
+    const files = packed.files.map((file) => file.path).sort();
+    const types = files.filter((file) => file.startsWith('types/'));
+    assert.deepEqual(files.filter((file) => !file.startsWith('types/')), SHIPPED);
+    assert.ok(types.includes('types/index.d.ts') && types.includes('types/types.d.ts'), `types: ${types.join(', ')}`);
+    assert.ok(types.every((file) => file.endsWith('.d.ts')), `types: ${types.join(', ')}`);
+    const manifest = JSON.parse(readFileSync(path.join(project, 'node_modules', 'rototrans', 'package.json'), 'utf8'));
+    const root = JSON.parse(readFileSync(path.join(ROOT, 'package.json'), 'utf8'));
+    assert.equal(manifest.version, root.version);
+    assert.equal(manifest.type, 'module');
+    assert.deepEqual(manifest.exports['.'], { types: './types/index.d.ts', import: './index.js' });
+    assert.equal(manifest.dependencies, undefined, 'the package needs nothing else');
+    for (const file of types) {
+      const text = readFileSync(path.join(project, 'node_modules', 'rototrans', file), 'utf8');
+      assert.doesNotMatch(text.replace(/\/\*[\s\S]*?\*\//g, ''), /rototrans_wasm|pkg\/|__wbg|InitOutput/, file);
+    }
+    const gzip = ['index.js', 'rototrans_wasm_bg.wasm']
+      .map((name) => gzipSync(readFileSync(path.join(PACKAGE_DIR, name)), { level: 9 }).length)
+      .reduce((a, b) => a + b, 0);
+    console.log(`package: tarball ${(packed.size / 1024).toFixed(1)} KiB, unpacked ${(packed.unpackedSize / 1024).toFixed(1)} KiB, index.js + .wasm gzip ${(gzip / 1024).toFixed(1)} KiB`);
+  });
+
+  it('works in Node 20 from `import … from "rototrans"`: init, golden scale, ParseError, apply round trip', async () => {
+    const { stdout } = await sh(process.execPath, ['check.mjs', 'data'], project);
+    const report = JSON.parse(stdout.trim().split('\n').at(-1));
+    const expected = JSON.parse(readFileSync(path.join(GOLDEN, 'baden-wuerttemberg-7', 'expected-k1.json'), 'utf8'));
+    assert.ok(Math.abs(report.scale_k1 - expected.scale) <= 1e-12 * expected.scale, `scale ${report.scale_k1} vs ${expected.scale}`);
+    assert.equal(report.count, 7);
+    assert.match(report.parseError, /^line 2, column 3: /);
+    console.log(`package in Node: scale rel. error k=1 ${report.scaleRelativeError.k1.toExponential(1)}, k=∞ ${report.scaleRelativeError.kinf.toExponential(1)}; apply round trip ${report.roundTrip.toExponential(1)} m`);
+  });
+
+  for (const [resolution, module] of [['nodenext', 'nodenext'], ['bundler', 'esnext']]) {
+    it(`type-checks strictly from the declarations (moduleResolution ${resolution})`, async () => {
+      const config = `tsconfig.${resolution}.json`;
+      const compilerOptions = {
+        strict: true,
+        noEmit: true,
+        skipLibCheck: false,
+        target: 'es2022',
+        module,
+        moduleResolution: resolution,
+        lib: ['es2022', 'dom'],
+        types: [],
+      };
+      writeFileSync(path.join(project, config), JSON.stringify({ compilerOptions, files: ['types.mts'] }, null, 2));
+      await sh(TSC, ['-p', config], project);
+    });
+  }
+
+  it('fails the type check when an expected error is missing (the check can fail)', async () => {
+    const lax = readFileSync(path.join(project, 'types.mts'), 'utf8').replace('// @ts-expect-error k may be', '// k may be');
+    writeFileSync(path.join(project, 'lax.mts'), lax);
+    const compilerOptions = { strict: true, noEmit: true, target: 'es2022', module: 'nodenext', moduleResolution: 'nodenext', lib: ['es2022', 'dom'], types: [] };
+    writeFileSync(path.join(project, 'tsconfig.lax.json'), JSON.stringify({ compilerOptions, files: ['lax.mts'] }));
+    await assert.rejects(sh(TSC, ['-p', 'tsconfig.lax.json'], project), /TS2322|not assignable/);
+  });
+
+  it('runs on a plain page: <script type="module"> importing ./node_modules/rototrans/index.js', async () => {
+    const server = await serveStatic(project);
+    const browser = await launchChromium();
+    try {
+      const page = await browser.newPage();
+      const errors = [];
+      page.on('pageerror', (error) => errors.push(error.message));
+      page.on('console', (message) => message.type() === 'error' && errors.push(message.text()));
+      page.on('response', (response) => response.status() >= 400 && errors.push(`${response.status()} ${response.url()}`));
+      await page.goto(`${server.url}index.html`);
+      await page.waitForSelector('#result[data-state]');
+      const state = await page.getAttribute('#result', 'data-state');
+      const text = await page.textContent('#result');
+      assert.equal(state, 'done', text ?? '');
+      const result = JSON.parse(text ?? '{}');
+      const expected = JSON.parse(readFileSync(path.join(GOLDEN, 'baden-wuerttemberg-7', 'expected-k1.json'), 'utf8'));
+      assert.ok(Math.abs(result.scale - expected.scale) <= 1e-12 * expected.scale, `scale ${result.scale}`);
+      assert.equal(result.used, 7);
+      const start = [4157222.5, 664789.3, 4774952.1];
+      result.back.forEach((value, axis) => assert.ok(Math.abs(value - start[axis]) <= 1e-6, `axis ${axis}: ${value}`));
+      assert.deepEqual(errors, []);
+    } finally {
+      await browser.close();
+      await server.close();
+    }
+  });
+});

@@ -1,9 +1,11 @@
 // `npm run build`: bootstrap, the WebAssembly package (web/pkg/), then the
-// app with Vite (dist/) and the embeddable <rototrans-solver> (dist/widget/).
+// app with Vite (dist/), the embeddable <rototrans-solver> (dist/widget/)
+// and the npm package of the library (dist/package/).
 
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { bootstrap } from './bootstrap.mjs';
+import { buildPackage } from './build-package.mjs';
 import { buildWasm } from './build-wasm.mjs';
 import { run } from './lib/run.mjs';
 
@@ -22,6 +24,8 @@ export async function build() {
     console.log(`\n━━ ${name} ━━`);
     await run('vite', args);
   }
+  console.log('\n━━ npm package ━━');
+  await buildPackage();
 }
 
 if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {

@@ -19,6 +19,7 @@ const STEPS = [
   ['vitest', 'vitest', ['run']],
   ...VITE_BUILDS.map(([name, args]) => [name, 'vite', args]),
   ['browser tests', 'node', ['--test', '--test-reporter=spec', 'tests/browser/']],
+  ['package test', 'node', ['--test', '--test-reporter=spec', 'tests/package/']],
 ];
 
 function header(index, total, name, line) {

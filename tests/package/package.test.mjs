@@ -3,14 +3,15 @@
 // to this repository's sources or node_modules, and use it there as a user
 // would: `import … from 'rototrans'` in Node 20 (consumer/check.mjs), a
 // strict type check of consumer/types.mts with this repository's tsc
-// (both Node's and a bundler's module resolution), and a plain page that
-// imports ./node_modules/rototrans/index.js in Chromium.
+// (both Node's and a bundler's module resolution), a plain page that
+// imports ./node_modules/rototrans/index.js, and a page bundled by Vite,
+// both in Chromium.
 //
 //     node --test tests/package/
 
 import assert from 'node:assert/strict';
 import { execFile } from 'node:child_process';
-import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { cpSync, copyFileSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, describe, it } from 'node:test';
@@ -52,10 +53,45 @@ before(async () => {
   writeFileSync(path.join(project, 'package.json'), `${JSON.stringify({ name: 'consumer', private: true, type: 'module' }, null, 2)}\n`);
   await sh('npm', ['install', '--offline', '--no-audit', '--no-fund', path.join(work, packed.filename)], project);
   for (const name of ['check.mjs', 'types.mts', 'index.html']) copyFileSync(path.join(HERE, name), path.join(project, name));
+  cpSync(path.join(HERE, 'bundled'), path.join(project, 'bundled'), { recursive: true });
   const bw = path.join(GOLDEN, 'baden-wuerttemberg-7');
   for (const name of ['input.csv', 'expected-k1.json', 'expected-kinf.json']) copyFileSync(path.join(bw, name), path.join(project, 'data', name));
   copyFileSync(path.join(GOLDEN, 'tolerances.json'), path.join(project, 'data', 'tolerances.json'));
 });
+
+/**
+ * Opens `urlPath` of `root` (served on localhost) in Chromium and returns
+ * what the page wrote into #result, with every page error and failed load.
+ */
+async function pageResult(root, urlPath) {
+  const server = await serveStatic(root);
+  const browser = await launchChromium();
+  try {
+    const page = await browser.newPage();
+    const errors = [];
+    page.on('pageerror', (error) => errors.push(error.message));
+    page.on('console', (message) => message.type() === 'error' && errors.push(message.text()));
+    page.on('response', (response) => response.status() >= 400 && errors.push(`${response.status()} ${response.url()}`));
+    await page.goto(`${server.url}${urlPath}`);
+    await page.waitForSelector('#result[data-state]');
+    return { state: await page.getAttribute('#result', 'data-state'), text: (await page.textContent('#result')) ?? '', errors };
+  } finally {
+    await browser.close();
+    await server.close();
+  }
+}
+
+/** The page solved the Baden-Württemberg data to the golden scale and round-tripped a point. */
+function checkPage({ state, text, errors }) {
+  assert.equal(state, 'done', text);
+  const result = JSON.parse(text);
+  const expected = JSON.parse(readFileSync(path.join(GOLDEN, 'baden-wuerttemberg-7', 'expected-k1.json'), 'utf8'));
+  assert.ok(Math.abs(result.scale - expected.scale) <= 1e-12 * expected.scale, `scale ${result.scale} vs ${expected.scale}`);
+  assert.equal(result.used, 7);
+  const start = [4157222.5, 664789.3, 4774952.1];
+  result.back.forEach((value, axis) => assert.ok(Math.abs(value - start[axis]) <= 1e-6, `axis ${axis}: ${value}`));
+  assert.deepEqual(errors, []);
+}
 
 after(() => {
   if (work) rmSync(work, { recursive: true, force: true });
@@ -121,29 +157,14 @@ describe('the npm package', () => {
   });
 
   it('runs on a plain page: <script type="module"> importing ./node_modules/rototrans/index.js', async () => {
-    const server = await serveStatic(project);
-    const browser = await launchChromium();
-    try {
-      const page = await browser.newPage();
-      const errors = [];
-      page.on('pageerror', (error) => errors.push(error.message));
-      page.on('console', (message) => message.type() === 'error' && errors.push(message.text()));
-      page.on('response', (response) => response.status() >= 400 && errors.push(`${response.status()} ${response.url()}`));
-      await page.goto(`${server.url}index.html`);
-      await page.waitForSelector('#result[data-state]');
-      const state = await page.getAttribute('#result', 'data-state');
-      const text = await page.textContent('#result');
-      assert.equal(state, 'done', text ?? '');
-      const result = JSON.parse(text ?? '{}');
-      const expected = JSON.parse(readFileSync(path.join(GOLDEN, 'baden-wuerttemberg-7', 'expected-k1.json'), 'utf8'));
-      assert.ok(Math.abs(result.scale - expected.scale) <= 1e-12 * expected.scale, `scale ${result.scale}`);
-      assert.equal(result.used, 7);
-      const start = [4157222.5, 664789.3, 4774952.1];
-      result.back.forEach((value, axis) => assert.ok(Math.abs(value - start[axis]) <= 1e-6, `axis ${axis}: ${value}`));
-      assert.deepEqual(errors, []);
-    } finally {
-      await browser.close();
-      await server.close();
-    }
+    checkPage(await pageResult(project, 'index.html'));
+  });
+
+  it('bundles with Vite: the .wasm is emitted as an asset and found at run time', async () => {
+    const app = path.join(project, 'bundled');
+    await sh(path.join(ROOT, 'node_modules', '.bin', 'vite'), ['build', app, '--base', './', '--outDir', path.join(app, 'dist'), '--logLevel', 'warn'], project);
+    const assets = readdirSync(path.join(app, 'dist', 'assets'));
+    assert.ok(assets.some((name) => name.endsWith('.wasm')), `assets: ${assets.join(', ')}`);
+    checkPage(await pageResult(path.join(app, 'dist'), 'index.html'));
   });
 });

@@ -181,7 +181,10 @@ test('scale rules and properties re-solve and reflect into the attributes', asyn
   const horn = await solvedAfter('main', () => main.getByRole('radio', { name: 'Horn √(S/R)' }).check());
   assert.equal(horn.rule, 'horn');
   assert.equal(await page.getAttribute('#main', 'scale'), 'horn');
-  await main.getByRole('radio', { name: 'fixed' }).check();
+  // Choosing "fixed" solves at once with the default value 1; wait for that
+  // solve, or it may be the one heard after the value is typed.
+  const rigid = await solvedAfter('main', () => main.getByRole('radio', { name: 'fixed' }).check());
+  assert.equal(rigid.scale, 1);
   const fixed = await solvedAfter('main', () => main.getByRole('textbox', { name: 'fixed scale value' }).fill('1.00001'));
   assert.equal(fixed.rule, 'fixed');
   assert.equal(fixed.scale, 1.00001);

@@ -16,24 +16,7 @@ import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { DIST, ROOT, startApp } from './harness.mjs';
-
-/**
- * Puts the built widget at `target`: a copy of dist/widget/ when it has been
- * built, else a fresh build of vite.widget.config.ts straight into `target`
- * (so this test needs nothing but web/pkg/, and parallel test files never
- * write the same directory).
- */
-function placeWidget(target) {
-  const built = path.join(DIST, 'widget');
-  if (existsSync(path.join(built, 'rototrans-solver.js'))) {
-    cpSync(built, target, { recursive: true });
-    return;
-  }
-  execFileSync(path.join(ROOT, 'node_modules', '.bin', 'vite'), ['build', '-c', 'vite.widget.config.ts', '--outDir', target, '--logLevel', 'warn'], {
-    cwd: ROOT,
-    stdio: ['ignore', 'inherit', 'inherit'],
-  });
-}
+import { placeWidget } from './widget-support.mjs';
 
 /** Copies the widget build and the example page into a fresh temp dir; returns { dir, remove() }. */
 function embedSite() {

@@ -9,30 +9,12 @@
 // outside page would use it.
 
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { cpSync, existsSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
-import { DIST, ROOT, startApp } from './harness.mjs';
-
-/**
- * Puts the built widget at `target`: a copy of dist/widget/ when it has been
- * built, else a fresh build of vite.widget.config.ts straight into `target`
- * (so this test needs nothing but web/pkg/, and parallel test files never
- * write the same directory).
- */
-function placeWidget(target) {
-  const built = path.join(DIST, 'widget');
-  if (existsSync(path.join(built, 'rototrans-solver.js'))) {
-    cpSync(built, target, { recursive: true });
-    return;
-  }
-  execFileSync(path.join(ROOT, 'node_modules', '.bin', 'vite'), ['build', '-c', 'vite.widget.config.ts', '--outDir', target, '--logLevel', 'warn'], {
-    cwd: ROOT,
-    stdio: ['ignore', 'inherit', 'inherit'],
-  });
-}
+import { startApp } from './harness.mjs';
+import { placeWidget } from './widget-support.mjs';
 
 const N = 100_000;
 /** Planted outliers: index → misclosure added to the target, metres. */

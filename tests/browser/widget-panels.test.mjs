@@ -8,25 +8,12 @@
 // Served from a temporary directory with a copy of dist/widget/.
 
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { cpSync, existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
-import { DIST, ROOT, startApp } from './harness.mjs';
-
-/** A copy of dist/widget/, or a fresh build of it into `target` when it is not built. */
-function placeWidget(target) {
-  const built = path.join(DIST, 'widget');
-  if (existsSync(path.join(built, 'rototrans-solver.js'))) {
-    cpSync(built, target, { recursive: true });
-    return;
-  }
-  execFileSync(path.join(ROOT, 'node_modules', '.bin', 'vite'), ['build', '-c', 'vite.widget.config.ts', '--outDir', target, '--logLevel', 'warn'], {
-    cwd: ROOT,
-    stdio: ['ignore', 'inherit', 'inherit'],
-  });
-}
+import { ROOT, startApp } from './harness.mjs';
+import { placeWidget } from './widget-support.mjs';
 
 const BW = readFileSync(path.join(ROOT, 'web', 'public', 'examples', 'baden-wuerttemberg-7.csv'), 'utf8');
 

@@ -188,7 +188,10 @@ test('the plot renders geocentric data, with legend, auto exaggeration and scale
   assert.equal(manual.back, facts.used);
 
   // Renders on demand: idle, no frames are drawn.
+  // First let the frames just asked for (and the full redraw 200 ms after a
+  // change) land: a loaded machine can delay them past the first sample.
   const frames = () => page.evaluate(() => window.plotDemo.plot.renderer.info.render.frame);
+  await page.waitForTimeout(500);
   const before = await frames();
   await page.waitForTimeout(400);
   assert.equal(await frames(), before, 'frames drawn while idle');

@@ -12,24 +12,13 @@ import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { fieldValue, openApp, startBuiltApp, waitSolved } from './app-support.mjs';
+import { random } from './random.mjs';
 
 const COUNT = 1_000_000;
 /** The transformation the data are made with: scale 1 + 12 ppm, a small rotation about z, a shift. */
 const SCALE = 1 + 12e-6;
 const ANGLE = 2e-5;
 const SHIFT = [-581.2, 72.4, 401.9];
-
-/** A seeded generator (mulberry32): the same file on every run. */
-function random(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 /** Writes COUNT pairs, target = shift + scale·Rz·source + noise (mm). */
 async function writePairs(file) {

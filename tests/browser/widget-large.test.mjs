@@ -15,6 +15,7 @@ import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { startApp } from './harness.mjs';
 import { placeWidget } from './widget-support.mjs';
+import { random } from './random.mjs';
 
 const N = 100_000;
 /** Planted outliers: index → misclosure added to the target, metres. */
@@ -23,18 +24,6 @@ const OUTLIERS = new Map([
   [4242, [0, -0.6, 0]],
   [99_999, [0, 0, 0.8]],
 ]);
-
-/** A deterministic pseudo-random generator (mulberry32). */
-function random(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 /** N pairs: a similarity with 5 ppm of scale, 1 cm noise, three outliers. */
 function csv() {

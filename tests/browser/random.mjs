@@ -1,0 +1,14 @@
+// A seeded pseudo-random generator (mulberry32) for the browser tests'
+// synthetic data: the same file on every run.
+
+/** A function returning numbers in [0, 1), determined by `seed`. */
+export function random(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}

@@ -30,6 +30,19 @@ test('reflows to one column at 390 px and the plot answers a tap', async () => {
   );
   assert.deepEqual(wide, [], 'elements wider than the screen');
 
+  // The plot legend starts folded on a phone, so it does not cover the data;
+  // a tap unfolds it.
+  const toggle = page.locator('[data-plot-part="legend-toggle"]');
+  assert.equal(await toggle.getAttribute('aria-expanded'), 'false');
+  const folded = await page.locator('[data-plot-part="legend"]').boundingBox();
+  const plotBox = await page.locator('[data-plot-part="canvas"]').boundingBox();
+  assert.ok(folded && plotBox && folded.height < plotBox.height * 0.25, `the folded legend is ${folded?.height} px of ${plotBox?.height}`);
+  await toggle.tap();
+  assert.equal(await toggle.getAttribute('aria-expanded'), 'true');
+  assert.ok(await page.locator('[data-plot-part="scale-bar"]').isVisible(), 'the unfolded legend shows the scale bar');
+  await toggle.tap();
+  assert.equal(await toggle.getAttribute('aria-expanded'), 'false');
+
   const at = await markerPosition(page, 4);
   await page.touchscreen.tap(at.x, at.y);
   await page.waitForFunction(() => /** @type {any} */ (window).__rototrans.plot.tooltipText !== '');

@@ -2,7 +2,9 @@
  * The legend overlay: exaggeration factor, a scale bar of a round length in
  * metres (with what that length means for the exaggerated vectors), the
  * colour ramp of residual magnitude, the marker shapes, and the controls.
- * Every distinction is told by shape or dash as well as colour.
+ * Every distinction is told by shape or dash as well as colour. In a narrow
+ * plot (a phone) it starts folded to its title line, so it does not cover
+ * the data; its button unfolds it, and the user's choice then holds.
  */
 
 import { cssGradient, EXCLUDED_RGB } from './colormap';
@@ -12,6 +14,9 @@ import type { PlotShow } from './types';
 
 /** The scale bar is at most this long, CSS pixels. */
 const BAR_MAX_PX = 120;
+
+/** Plots narrower than this (CSS pixels) start with the legend folded. */
+const FOLD_BELOW_PX = 480;
 
 const EXCLUDED_CSS = `rgb(${EXCLUDED_RGB.map((v) => Math.round(v * 255)).join(', ')})`;
 const MARKER_CSS = 'rgb(33, 144, 141)';
@@ -43,6 +48,10 @@ export class Legend {
   readonly #excludedLabel: HTMLSpanElement;
   readonly #excludedDisc: HTMLElement;
   readonly #excludedSquare: HTMLElement;
+  readonly #details: HTMLDivElement;
+  readonly #toggle: HTMLButtonElement;
+  /** Folded or not as the user chose with the button; null until then. */
+  #chosen: boolean | null = null;
   #last = '';
 
   constructor(container: HTMLElement) {
@@ -50,11 +59,27 @@ export class Legend {
     this.#root.dataset['plotPart'] = 'legend';
     const root = this.#root;
 
-    const title = element('div', { fontWeight: '600' }, 'Residual vectors ×', root);
+    const head = element('div', { display: 'flex', alignItems: 'center', gap: '8px' }, undefined, root);
+    const title = element('div', { fontWeight: '600' }, 'Residual vectors ×', head);
     this.#factor = element('span', {}, '', title);
     this.#factor.dataset['plotPart'] = 'exaggeration';
+    this.#toggle = element('button', {
+      pointerEvents: 'auto',
+      font: 'inherit',
+      color: 'inherit',
+      background: 'transparent',
+      border: '1px solid rgba(233, 234, 238, 0.5)',
+      borderRadius: '3px',
+      padding: '0 6px',
+      cursor: 'pointer',
+    }, '', head);
+    this.#toggle.type = 'button';
+    this.#toggle.dataset['plotPart'] = 'legend-toggle';
+    this.#toggle.addEventListener('click', this.#onToggle);
+    this.#details = element('div', {}, undefined, root);
+    const details = this.#details;
 
-    const scale = element('div', { display: 'flex', alignItems: 'flex-end', gap: '6px', marginTop: '4px' }, undefined, root);
+    const scale = element('div', { display: 'flex', alignItems: 'flex-end', gap: '6px', marginTop: '4px' }, undefined, details);
     this.#bar = element('div', {
       height: '6px',
       borderLeft: '2px solid currentColor',
@@ -64,26 +89,44 @@ export class Legend {
     }, undefined, scale);
     this.#barLabel = element('span', {}, '', scale);
     this.#barLabel.dataset['plotPart'] = 'scale-bar';
-    this.#barResidual = element('div', { opacity: '0.8' }, '', root);
+    this.#barResidual = element('div', { opacity: '0.8' }, '', details);
 
-    const ramp = element('div', { display: 'flex', alignItems: 'center', gap: '6px', marginTop: '4px' }, undefined, root);
+    const ramp = element('div', { display: 'flex', alignItems: 'center', gap: '6px', marginTop: '4px' }, undefined, details);
     element('span', {}, '|e|  0', ramp);
     element('div', { width: '90px', height: '10px', background: cssGradient(), borderRadius: '2px' }, undefined, ramp);
     this.#rampMax = element('span', {}, '', ramp);
     this.#rampMax.dataset['plotPart'] = 'ramp-max';
 
-    this.#predictedRow = this.#row(root, disc(MARKER_CSS, false), 'transformed source point b + ρBr');
-    this.#targetRow = this.#row(root, square(MARKER_CSS, false), '');
+    this.#predictedRow = this.#row(details, disc(MARKER_CSS, false), 'transformed source point b + ρBr');
+    this.#targetRow = this.#row(details, square(MARKER_CSS, false), '');
     this.#targetLabel = this.#targetRow.lastElementChild as HTMLSpanElement;
     const pair = hollowPair();
     this.#excludedDisc = pair.children[0] as HTMLElement;
     this.#excludedSquare = pair.children[1] as HTMLElement;
-    this.#excludedRow = this.#row(root, pair, '');
+    this.#excludedRow = this.#row(details, pair, '');
     this.#excludedLabel = this.#excludedRow.lastElementChild as HTMLSpanElement;
 
     element('div', { opacity: '0.7', marginTop: '4px' },
-      'Drag: orbit · right-drag, shift-drag or two fingers: pan · wheel or pinch: zoom · keys: arrows, + −, 0 resets', root);
+      'Drag: orbit · right-drag, shift-drag or two fingers: pan · wheel or pinch: zoom · keys: arrows, + −, 0 resets', details);
     container.appendChild(root);
+    this.#fold(container.clientWidth > 0 && container.clientWidth < FOLD_BELOW_PX);
+  }
+
+  /** Folds the legend in a narrow plot, unless the user has chosen. */
+  fit(widthPx: number): void {
+    if (this.#chosen === null && widthPx > 0) this.#fold(widthPx < FOLD_BELOW_PX);
+  }
+
+  readonly #onToggle = (): void => {
+    this.#chosen = this.#details.style.display !== 'none';
+    this.#fold(this.#chosen);
+  };
+
+  #fold(folded: boolean): void {
+    this.#details.style.display = folded ? 'none' : '';
+    this.#toggle.textContent = folded ? 'legend ▸' : 'hide ▾';
+    this.#toggle.setAttribute('aria-expanded', String(!folded));
+    this.#toggle.setAttribute('aria-label', folded ? 'Show the plot legend' : 'Hide the plot legend');
   }
 
   #row(root: HTMLElement, symbol: HTMLElement, text: string): HTMLDivElement {
@@ -118,6 +161,7 @@ export class Legend {
 
   /** Removes the element. */
   dispose(): void {
+    this.#toggle.removeEventListener('click', this.#onToggle);
     this.#root.remove();
   }
 }

@@ -377,6 +377,7 @@ export class ResidualPlot extends EventTarget {
     this.#width = width;
     this.#height = height;
     if (width > 0 && height > 0) renderer.setSize(width, height, false);
+    this.#legend?.fit(width);
     this.#changed();
   }
 

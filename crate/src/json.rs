@@ -31,7 +31,7 @@ pub fn solution_json(solution: &Solution, pairs: &[PointPair]) -> Value {
     document["pairs"] = pairs
         .iter()
         .zip(&solution.pairs)
-        .map(|(pair, fit)| pair_json(&pair.id, fit))
+        .map(|(pair, fit)| pair_json(pair, fit))
         .collect();
     document
 }
@@ -80,19 +80,19 @@ pub fn summary_json(solution: &Solution) -> Value {
     })
 }
 
-/// One entry of the document's `pairs`: the fit at the pair named `id`.
-pub fn pair_json(id: &str, pair: &PairResidual) -> Value {
+/// One entry of the document's `pairs`: input pair `pair` and its fit.
+pub fn pair_json(pair: &PointPair, fit: &PairResidual) -> Value {
     json!({
-        "id": id,
+        "id": pair.id,
         "used": pair.used,
         "weight": pair.weight,
-        "predicted": vector(&pair.predicted),
-        "misclosure": vector(&pair.misclosure),
-        "misclosure_norm": pair.misclosure.norm(),
-        "source_correction": vector(&pair.source_correction),
-        "source_correction_norm": pair.source_correction.norm(),
-        "target_correction": vector(&pair.target_correction),
-        "target_correction_norm": pair.target_correction.norm(),
+        "predicted": vector(&fit.predicted),
+        "misclosure": vector(&fit.misclosure),
+        "misclosure_norm": fit.misclosure.norm(),
+        "source_correction": vector(&fit.source_correction),
+        "source_correction_norm": fit.source_correction.norm(),
+        "target_correction": vector(&fit.target_correction),
+        "target_correction_norm": fit.target_correction.norm(),
     })
 }
 
@@ -126,7 +126,7 @@ pub fn write_solution_json(
     for (index, (pair, fit)) in pairs.iter().zip(&solution.pairs).enumerate() {
         let separator = if index == 0 { "" } else { "," };
         write!(out, "{separator}\n    ")?;
-        serde_json::to_writer(&mut *out, &pair_json(&pair.id, fit))?;
+        serde_json::to_writer(&mut *out, &pair_json(pair, fit))?;
     }
     let close = if solution.pairs.is_empty() {
         ""

@@ -30,10 +30,6 @@ impl System {
 /// would make them fit, split by k as for used pairs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PairResidual {
-    /// Whether the pair took part in the fit.
-    pub used: bool,
-    /// The pair's weight.
-    pub weight: f64,
     /// `b + ρBr`: the target point the solution predicts.
     pub predicted: Vector3<f64>,
     /// `e = s − b − ρBr` (target system units).

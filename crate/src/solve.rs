@@ -71,8 +71,6 @@ pub fn solve(pairs: &[PointPair], options: &Options) -> Result<Solution, SolveEr
                 misclosure_sq += e.norm_squared();
             }
             PairResidual {
-                used: pair.used,
-                weight: pair.weight,
                 predicted: pair.target - e,
                 misclosure: e,
                 source_correction: v,

@@ -8,7 +8,9 @@ mod common;
 
 use common::{cloud, exact_pairs, geocentric_centre, noisy_pairs, random_similarity, Rng};
 use nalgebra::Vector3;
-use rototrans::{solve, AxisSwap, Field, Options, PointPair, ScaleRule, SolveError, Warning};
+use rototrans::{
+    solution_json, solve, AxisSwap, Field, Options, PointPair, ScaleRule, SolveError, Warning,
+};
 
 fn good_pairs(seed: u64, n: usize) -> Vec<PointPair> {
     let mut rng = Rng::new(seed);
@@ -231,13 +233,18 @@ fn excluded_pairs_get_check_residuals_and_change_nothing() {
         with.transform, fit.transform,
         "excluding pair 3 must matter"
     );
-    for (pair, res) in pairs.iter().zip(&with.pairs).filter(|(p, _)| !p.used) {
+    let document = solution_json(&with, &pairs);
+    for (index, (pair, res)) in pairs.iter().zip(&with.pairs).enumerate() {
+        assert_eq!(document["pairs"][index]["used"], pair.used, "{}", pair.id);
+        if pair.used {
+            continue;
+        }
         let e = pair.target - with.transform.apply_vector(&pair.source);
         assert!(
             (res.misclosure - e).norm() < 1e-9 * (1.0 + e.norm()),
             "{}",
             pair.id
         );
-        assert!(!res.used);
     }
+    assert_eq!(document["pairs"][2]["used"], false);
 }

@@ -197,10 +197,10 @@ fn pairs(
     for (input, pair) in context.pairs.iter().zip(&solution.pairs) {
         let mut cells = vec![
             input.id.clone(),
-            if pair.used { "yes" } else { "check" }.to_string(),
+            if input.used { "yes" } else { "check" }.to_string(),
         ];
         if context.has_weights {
-            cells.push(round_trip(pair.weight));
+            cells.push(round_trip(input.weight));
         }
         let e = &pair.misclosure;
         cells.extend([e.x, e.y, e.z, e.norm()].map(|v| fixed(v, target_decimals)));
@@ -209,7 +209,7 @@ fn pairs(
         table.push(cells);
     }
     out.push_str(&table.render("  "));
-    if solution.pairs.iter().any(|pair| !pair.used) {
+    if context.pairs.iter().any(|pair| !pair.used) {
         out.push_str("  check: left out of the fit; its misclosure is a check residual\n");
     }
 }
